@@ -35,6 +35,9 @@
  * means sigma sits on an eigenvalue or a DOF has neither stiffness nor mass. The factor of a
  * free structure legitimately shows ratios ~ GDR_EIGEN_TAU. */
 #define GDR_EIGEN_PIVOT_TOL 1e-14
+/* The zero-shift trial (K alone) counts as singular below this pivot ratio, the static solver's
+ * default: a rigid-body mode leaves ratios ~1e-13 .. 1e-16 from rounding. */
+#define GDR_EIGEN_ZERO_SHIFT_PIVOT 1e-10
 #define GDR_EIGEN_MAXITER 300
 #define GDR_TWO_PI 6.283185307179586477
 /* Denominator switch for rigid-body residuals (see eigen.h). */
@@ -100,6 +103,7 @@ void gdr_eigen_result_destroy(gdr_eigen_result **r)
     free((*r)->lambda);
     free((*r)->phi);
     free((*r)->residual);
+    gdr_factor_destroy(&(*r)->factor);
     free(*r);
     *r = NULL;
   }
@@ -226,10 +230,27 @@ static int shifted_factor(const gdr_csc *K, const gdr_csc *M, const gdr_eigen_op
                : o->f_min > 0.0 ? (GDR_TWO_PI * o->f_min) * (GDR_TWO_PI * o->f_min)
                                 : sig_auto;
   int errs_before = gdr_error_count();
-  GDR_CALL(gdr_csc_add(K, 1.0, M, -sig, A));
   int bad = -1;
+  *tries = 0;
+  if (o->sigma_mode == GDR_SIGMA_AUTO && !(o->f_min > 0.0)) {
+    /* sigma = 0 first: K itself, no K - sigma M to form, and a factor that a static solve on
+     * the same equations can reuse. A free structure fails the (static solver's) pivot-ratio
+     * check and takes the negative auto shift. */
+    gdr_solver_opts so = o->solver;
+    so.pivot_tol = fmax(so.pivot_tol, GDR_EIGEN_ZERO_SHIFT_PIVOT);
+    *tries = 1;
+    if (gdr_factor_create(K, &so, F, &bad) == 0) {
+      *sigma = 0.0;
+      return 0;
+    }
+    gdr_factor_destroy(F);
+    if (errs_before == 0) {
+      gdr_error_clear(); /* handled: the shift below takes over */
+    }
+  }
+  GDR_CALL(gdr_csc_add(K, 1.0, M, -sig, A));
   int rc = gdr_factor_create(*A, &o->solver, F, &bad);
-  *tries = 1;
+  (*tries)++;
   if (o->sigma_mode == GDR_SIGMA_AUTO && o->f_min > 0.0) {
     /* lower the shift while K - sigma M is not positive definite, then fall back to auto */
     int k = 1;
@@ -871,6 +892,10 @@ int gdr_eigen_solve(const gdr_csc *K, const gdr_csc *M, const gdr_eigen_opts *op
   st->n_mx = n_mx;
   st->t_factor = t_factor;
   gdr_factor_get_stats(F, &st->factor);
+  if (o.keep_factor) {
+    res->factor = F;
+    F = NULL;
+  }
   st->t_total = now_s() - t_start;
   *out = res;
   res = NULL;

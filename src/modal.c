@@ -31,6 +31,8 @@ void gdr_modal_result_destroy(gdr_modal_result **r)
   }
   free((*r)->mode);
   free((*r)->phi);
+  gdr_factor_destroy(&(*r)->kfactor);
+  gdr_dofmap_destroy(&(*r)->map);
   free(*r);
   *r = NULL;
 }
@@ -98,6 +100,7 @@ int gdr_modal_solve(const gdr_model *model, const gdr_step *step, const gdr_solv
   }
   eo.solver.group = group;
   eo.solver.ngroups = model->nnodes;
+  eo.keep_factor = 1;
   rc = gdr_eigen_solve(Kf, Mf, &eo, &er);
   if (rc < 0) {
     goto done;
@@ -181,6 +184,13 @@ int gdr_modal_solve(const gdr_model *model, const gdr_step *step, const gdr_solv
     nm++;
   }
   r->nmodes = nm;
+  if (er->stats.sigma == 0.0 && er->factor) {
+    /* K's own factor on this step's equations: a later static solve can reuse it */
+    r->kfactor = er->factor;
+    er->factor = NULL;
+    r->map = map;
+    map = NULL;
+  }
   *out = r;
   r = NULL;
 done:

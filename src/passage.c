@@ -400,7 +400,7 @@ static int run_vbi(const psg_spec *sp, const gdr_beam *b, const shell_basis *sb,
 
 /* correction displacement fields r_f = K^-1 g_f - sum_j phi_j G_fj / omega_j^2 */
 static int correction_fields(const gdr_model *m, const gdr_step *step, const gdr_solver_opts *so,
-                             const gdr_modal_result *modes, work *w)
+                             const gdr_modal_result *modes, work *w, int *reused)
 {
   int rc = 0;
   gdr_dofmap *map = NULL;
@@ -409,20 +409,29 @@ static int correction_fields(const gdr_model *m, const gdr_step *step, const gdr
   double *rhs = NULL;
   size_t nd = (size_t)w->nd;
   GDR_CALL_GOTO(rc, done, gdr_dofmap_create(m, step, &map));
-  GDR_CALL_GOTO(rc, done, gdr_assembly_pattern(m, &K));
-  GDR_CALL_GOTO(rc, done, gdr_assembly_stiffness(m, K));
-  GDR_CALL_GOTO(rc, done, gdr_assembly_restrict(K, map, &Kf));
-  gdr_solver_opts o = *so;
-  o.group = NULL;
-  int bad = -1;
-  rc = gdr_factor_create(Kf, &o, &fac, &bad);
-  if (rc < 0) {
-    int g = bad >= 0 && bad < map->neq ? map->eq_dof[bad] : -1;
-    gdr_error_push(rc, __func__, __FILE__, __LINE__,
-                   "*PASSAGE: stiffness for the static correction is singular%s%d",
-                   g >= 0 ? " at node " : " (equation ", g >= 0 ? m->nodes[g / 6].id : bad);
-    goto done;
+  const gdr_factor *kf = NULL; /* the frequency step's factor of K, when on these equations */
+  if (modes->kfactor && modes->map && modes->map->ndof == map->ndof &&
+      modes->map->neq == map->neq &&
+      memcmp(modes->map->eq, map->eq, sizeof(int) * (size_t)map->ndof) == 0) {
+    kf = modes->kfactor;
+  } else {
+    GDR_CALL_GOTO(rc, done, gdr_assembly_pattern(m, &K));
+    GDR_CALL_GOTO(rc, done, gdr_assembly_stiffness(m, K));
+    GDR_CALL_GOTO(rc, done, gdr_assembly_restrict(K, map, &Kf));
+    gdr_solver_opts o = *so;
+    o.group = NULL;
+    int bad = -1;
+    rc = gdr_factor_create(Kf, &o, &fac, &bad);
+    if (rc < 0) {
+      int g = bad >= 0 && bad < map->neq ? map->eq_dof[bad] : -1;
+      gdr_error_push(rc, __func__, __FILE__, __LINE__,
+                     "*PASSAGE: stiffness for the static correction is singular%s%d",
+                     g >= 0 ? " at node " : " (equation ", g >= 0 ? m->nodes[g / 6].id : bad);
+      goto done;
+    }
+    kf = fac;
   }
+  *reused = kf != fac;
   int neq = map->neq, nf = w->nfield;
   /* the solutions (neq x nf) are expanded to full DOF vectors (nd x nf) in the same block */
   w->Rd = gdr_mem_alloc(sizeof(double) * (nd * (size_t)nf + 1));
@@ -441,7 +450,7 @@ static int correction_fields(const gdr_model *m, const gdr_step *step, const gdr
       }
     }
   }
-  GDR_CALL_GOTO(rc, done, gdr_factor_solve(fac, rhs, rhs, nf));
+  GDR_CALL_GOTO(rc, done, gdr_factor_solve(kf, rhs, rhs, nf));
   /* in place, last field and last DOF first: equation numbers increase with the DOF
    * (q <= g, checked), so every write lands at or after the entries still to be read */
   int inorder = 1;
@@ -925,9 +934,16 @@ static int passage_compute(const gdr_model *m, int step, const psg_spec *sp,
   }
   gdr_mstress_apply(w->ms, M, modes->phi, nd, w->S, (size_t)nrow, wk);
   free(wk);
+  r->t_operators = gdr_wtime() - tset - r->t_vbi;
   if (sp->correction) {
-    GDR_CALL(correction_fields(m, &m->steps[step], so, modes, w));
+    double tc = gdr_wtime();
+    int reused = 0;
+    GDR_CALL(correction_fields(m, &m->steps[step], so, modes, w, &reused));
+    r->corr_factor_reused = reused;
+    r->t_corr_solve = gdr_wtime() - tc;
+    tc = gdr_wtime();
     GDR_CALL(correction_stress(sp, w));
+    r->t_corr_stress = gdr_wtime() - tc;
     r->corr_fill = (double)w->cs.nval / ((double)nrow * w->nfield);
     r->nfield = w->nfield;
   }

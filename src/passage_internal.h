@@ -99,6 +99,10 @@ typedef struct psg_result {
   double cpu_envelope; /* processor time of the stress envelope [s] */
   int nfield;          /* correction fields (lanes x stations) [-] */
   double corr_fill;    /* stored share of the correction fields [-] */
+  double t_operators;  /* setup: stress operators and modal stress fields [s] */
+  double t_corr_solve; /* setup: correction fields, K factor (unless reused) and solve [s] */
+  double t_corr_stress; /* setup: stresses of the correction fields [s] */
+  int corr_factor_reused; /* 1: the correction solved with the modal solve's factor of K */
 } psg_result;
 
 void psg_result_free(psg_result *r);

@@ -395,6 +395,15 @@ int psg_write(const char *stepdir, const gdr_model *m, const psg_spec *sp, psg_r
             "%.3f), output %.3f; peak memory %.1f MiB\n",
             r->t_vbi, r->t_setup, r->t_integrate, r->t_envelope, r->cpu_envelope, r->t_output,
             gdr_peak_rss_mib());
+    if (sp->correction) {
+      fprintf(log,
+              "  setup [s]: stress operators %.3f, correction fields %.3f (%s), their stresses "
+              "%.3f\n",
+              r->t_operators, r->t_corr_solve,
+              r->corr_factor_reused ? "the frequency solve's factor of K"
+                                    : "K assembled and factorised here",
+              r->t_corr_stress);
+    }
     fprintf(log, "  results in %s/\n", stepdir);
   }
   return 0;

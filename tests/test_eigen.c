@@ -122,8 +122,10 @@ START_TEST(test_fixed_chain)
     ck_assert_double_le(fabs(r->lambda[k - 1] - exact), 1e-10 * exact);
   }
   check_pairs(r, M, 1e-8);
-  ck_assert_double_lt(r->stats.sigma, 0.0);
+  /* supported: the auto shift is 0, i.e. K itself was factorised (once) */
+  ck_assert_double_eq(r->stats.sigma, 0.0);
   ck_assert_int_eq(r->stats.n_shift_tries, 1);
+  ck_assert_ptr_null(r->factor); /* not asked to keep it */
   ck_assert_int_gt(r->stats.n_op, 0);
   ck_assert_int_eq(r->stats.n_solve, r->stats.n_op);
   ck_assert_int_ge(r->stats.nconv, nev);
@@ -135,6 +137,20 @@ START_TEST(test_fixed_chain)
           r->stats.n_op, r->stats.n_solve_calls, r->stats.n_mx, r->stats.t_total);
   gdr_eigen_result_destroy(&r);
   ck_assert_ptr_null(r);
+  /* kept, the zero-shift factor is K's: it solves K x = b */
+  o.keep_factor = 1;
+  ck_assert_int_eq(gdr_eigen_solve(K, M, &o, &r), 0);
+  ck_assert_ptr_nonnull(r->factor);
+  double b[100], x[100], kx[100];
+  for (int i = 0; i < n; i++) {
+    b[i] = sin(0.3 * i) + 0.01 * i;
+  }
+  ck_assert_int_eq(gdr_factor_solve(r->factor, b, x, 1), 0);
+  gdr_csc_symv(K, x, kx);
+  for (int i = 0; i < n; i++) {
+    ck_assert_double_le(fabs(kx[i] - b[i]), 1e-10);
+  }
+  gdr_eigen_result_destroy(&r);
   gdr_eigen_result_destroy(&r);
   gdr_csc_destroy(&K);
   gdr_csc_destroy(&M);
@@ -215,6 +231,11 @@ START_TEST(test_free_chain)
     ck_assert_double_eq_tol(r->phi[i], r->phi[0], 1e-8 * fabs(r->phi[0]));
   }
   check_pairs(r, M, 1e-8);
+  /* free: K alone is singular, so the zero shift was tried and the negative auto shift taken,
+   * leaving no error message behind */
+  ck_assert_double_lt(r->stats.sigma, 0.0);
+  ck_assert_int_eq(r->stats.n_shift_tries, 2);
+  ck_assert_int_eq(gdr_error_count(), 0);
   gdr_eigen_result_destroy(&r);
   gdr_csc_destroy(&K);
   gdr_csc_destroy(&M);

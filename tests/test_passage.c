@@ -197,7 +197,9 @@ START_TEST(test_stress_operator)
 }
 END_TEST
 
-static tu_csv slow_csv[2];
+/* monitors of the corrected crossing (the frequency solve's factor of K reused), of the one
+ * without correction, and of the corrected one on shifted modes (K factorised by the passage) */
+static tu_csv slow_csv[3];
 static const char *slow_out;
 
 static void run_slow(void)
@@ -212,10 +214,18 @@ static void run_slow(void)
   snprintf(args, sizeof args, "run %s -o %s", SLOW_DECK, out);
   int st = tu_run_girder(args, &log);
   ck_assert_msg(st == 0, "exit %d:\n%s", st, log);
+  /* step 2 reuses the zero-shift factor of step 1; step 5's modes were shifted (1 Hz) */
+  const char *p2 = strstr(log, "step 2 (SLOW)"), *p5 = strstr(log, "step 5 (SLOW_OWN_FACTOR)");
+  ck_assert_ptr_nonnull(p2);
+  ck_assert_ptr_nonnull(p5);
+  const char *reuse = strstr(p2, "the frequency solve's factor of K");
+  ck_assert_msg(reuse && reuse < strstr(p2, "step 3"), "step 2 did not reuse the factor:\n%s", log);
+  ck_assert_ptr_nonnull(strstr(p5, "K assembled and factorised here"));
   free(log);
-  for (int k = 0; k < 2; k++) {
+  static const int step_of[3] = {2, 3, 5};
+  for (int k = 0; k < 3; k++) {
     char path[1200];
-    snprintf(path, sizeof path, "%s/step-%d/monitors.csv", out, k + 2);
+    snprintf(path, sizeof path, "%s/step-%d/monitors.csv", out, step_of[k]);
     ck_assert_int_gt(tu_csv_read(path, &slow_csv[k]), 0);
   }
   slow_out = out;
@@ -238,8 +248,9 @@ START_TEST(test_slow_crossing)
               {"WEB_MID", 19.5, 0.0, -1.1, 0}};
   for (int ix = 0; ix < 3; ix++) {
     gdr_static_result *r = static_lane(m, 1, xs[ix], -1.5, F);
-    for (int k = 0; k < 2; k++) {
+    for (int k = 0; k < 3; k++) {
       tu_csv *c = &slow_csv[k];
+      const char *what = k == 0 ? "mode accel.    " : k == 1 ? "no correction  " : "own K factor   ";
       int row = -1;
       for (int i = 0; i < c->nrows; i++) {
         if (fabs(tu_csv_get(c, i, "x_front_m") - xs[ix]) < 1e-6) {
@@ -259,7 +270,7 @@ START_TEST(test_slow_crossing)
         double vs = r->mises[(size_t)e * 3 + (size_t)mon[q].surf];
         printf("slow crossing, load at x = %4.1f m, %s: %-10s sxx %.6g vs static %.6g (%+.3f %%), "
                "mises %+.3f %%\n",
-               xs[ix], k ? "no correction  " : "mode accel.    ", mon[q].name, sp, ss,
+               xs[ix], what, mon[q].name, sp, ss,
                100 * (sp / ss - 1), 100 * (vp / vs - 1));
         worst = fmax(worst, fmax(tu_rel(sp, ss), tu_rel(vp, vs)));
       }
@@ -268,12 +279,12 @@ START_TEST(test_slow_crossing)
       double lp = tu_csv_get(c, row, "W_LANE_uz_m"), ls = r->u[6 * (size_t)nl + 2];
       printf("slow crossing, load at x = %4.1f m, %s: uz bottom %.6g vs %.6g (%+.3f %%), "
              "uz lane %.6g vs %.6g (%+.3f %%)\n",
-             xs[ix], k ? "no correction  " : "mode accel.    ", wp, ws, 100 * (wp / ws - 1), lp, ls,
+             xs[ix], what, wp, ws, 100 * (wp / ws - 1), lp, ls,
              100 * (lp / ls - 1));
       worst = fmax(worst, fmax(tu_rel(wp, ws), tu_rel(lp, ls)));
-      if (k == 0) {
-        ck_assert_msg(worst < 0.01, "slow crossing off the static solution by %.3f %%",
-                      100 * worst);
+      if (k != 1) {
+        ck_assert_msg(worst < 0.01, "slow crossing (%s) off the static solution by %.3f %%",
+                      what, 100 * worst);
       } else {
         /* the 15 modes alone miss the local slab response: the test tells the two apart */
         ck_assert_msg(worst > 0.01, "no correction matched within %.3f %%", 100 * worst);
@@ -515,5 +526,6 @@ int main(void)
   int rc = tu_run_suites(all);
   tu_csv_free(&slow_csv[0]);
   tu_csv_free(&slow_csv[1]);
+  tu_csv_free(&slow_csv[2]);
   return rc;
 }

@@ -14,7 +14,8 @@
 #include "girder/sparse.h"
 
 enum gdr_sigma_mode {
-  GDR_SIGMA_AUTO = 0, /* negative shift from the matrix scales (eigen.c), or from f_min */
+  GDR_SIGMA_AUTO = 0, /* sigma = 0 when K is definite, else a negative shift from the matrix
+                       * scales (eigen.c); with f_min, a shift from f_min */
   GDR_SIGMA_GIVEN = 1 /* use opts.sigma; K - sigma M must be positive definite */
 };
 
@@ -46,6 +47,7 @@ typedef struct gdr_eigen_opts {
                      * and finally replaced by the auto shift; the lowest nev pairs are returned
                      * either way. 0 = auto shift only. */
   gdr_solver_opts solver; /* factorisation of K - sigma M */
+  int keep_factor;  /* 1: hand the factor of K - sigma M to the result (gdr_eigen_result.factor) */
   int method;       /* enum gdr_eigen_method; the default (gdr_eigen_opts_default) is
                      * GDR_EIGEN_ARPACK (measured faster on box40, docs/modal.md) unless the
                      * environment variable GIRDER_EIGEN is "block" or "auto" (benchmarks) */
@@ -84,6 +86,9 @@ typedef struct gdr_eigen_result {
                      * norms fall below 1e-8 max|K_jj| ||phi|| (rigid-body modes) the denominator
                      * is max|K_jj| ||phi|| instead (2-norms) */
   gdr_eigen_stats stats;
+  gdr_factor *factor; /* with opts.keep_factor: the factor of K - sigma M, sigma = stats.sigma
+                       * (0 whenever K is definite and the auto shift was asked for: then it
+                       * is K's own factor); owned, else NULL */
 } gdr_eigen_result;
 
 /* Defaults: nev = 10, ncv = 0, tol = 0, maxiter = 0, auto shift, f_min = 0, solver defaults with

@@ -6,6 +6,7 @@
 
 #include <stddef.h>
 
+#include "girder/dofmap.h"
 #include "girder/eigen.h"
 #include "girder/model.h"
 #include "girder/modeclass.h"
@@ -41,6 +42,9 @@ typedef struct gdr_modal_result {
   int n_bad_residual;   /* modes whose residual exceeds GDR_MODAL_RESIDUAL_LIMIT */
   int n_dropped;        /* modes outside [fmin, fmax] of the step, not returned */
   gdr_eigen_stats stats;
+  gdr_factor *kfactor;  /* factor of K on the free equations of map when the eigen solve could
+                           shift by 0 (a supported structure), else NULL; owned */
+  gdr_dofmap *map;      /* equations of kfactor (NULL with it); owned */
 } gdr_modal_result;
 
 /* Solve the frequency step. [out] *out owned (gdr_modal_result_destroy). Errors: singular

@@ -129,6 +129,7 @@ int main(int argc, char **argv)
     usage(stderr);
     return 1;
   }
+  gdr_solver_set_threads(opts.solver.nthreads); /* before any BLAS call wakes a helper thread */
   int rc = gdr_run_deck(deck, &opts);
   if (rc < 0) {
     gdr_error_print(stderr);

@@ -33,10 +33,32 @@
  *   a compiled-in num_threads(4) clause: the process grows to 5 threads whatever OMP_NUM_THREADS
  *   or omp_set_num_threads() say. OMP_THREAD_LIMIT=1 caps the team, and so does
  *   omp_set_dynamic(1) (libgomp then sizes teams by idle cores): with either the process stays
- *   at 2 threads. opts->nthreads > 0 therefore also enables dynamic teams on the calling thread.
- *   Those loops only scatter A into supernodes; timings with and without them were within the
- *   run-to-run noise (0.7-1.2 s) of this shared machine. */
+ *   at 2 threads. opts->nthreads > 0 therefore also sizes CHOLMOD's teams (gdr_solver_set_threads).
+ *   Those loops only scatter A into supernodes. What costs is the spinning: an idle OpenMP team
+ *   waits at its barrier, and an OpenBLAS helper thread woken by an earlier BLAS call yields in a
+ *   loop, each for ~0.1 s of processor time after its last work. On this VM's two cores that
+ *   slowed the reference run (girder run input/box40.inp: ~2.0 s without a thread limit,
+ *   ~1.5 s with OMP_THREAD_LIMIT=1), hence one thread and no OpenMP team by default, set before
+ *   the first BLAS call. */
 extern void openblas_set_num_threads(int num_threads);
+
+void gdr_solver_set_threads(int nthreads)
+{
+  if (nthreads < 1) {
+    return;
+  }
+  openblas_set_num_threads(nthreads);
+#ifdef _OPENMP
+  if (nthreads == 1) {
+    /* no active parallel region at all: CHOLMOD's num_threads(4) loops run on the calling
+     * thread, and no team is left spinning at its barrier afterwards */
+    omp_set_max_active_levels(0);
+  } else {
+    omp_set_max_active_levels(1);
+    omp_set_dynamic(1);
+  }
+#endif
+}
 
 struct gdr_factor_work {
   cholmod_common c;
@@ -224,10 +246,7 @@ static int numeric_factor(gdr_factor *f, const gdr_csc *a, int *bad_eq)
   GDR_CALL(scan_matrix(a, f->adiag));
   wrap_matrix(f, a, &A);
   if (f->opts.nthreads > 0) {
-    openblas_set_num_threads(f->opts.nthreads);
-#ifdef _OPENMP
-    omp_set_dynamic(1);
-#endif
+    gdr_solver_set_threads(f->opts.nthreads);
   }
   cholmod_msg[0] = '\0';
   double t0 = now_s();

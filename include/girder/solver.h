@@ -46,6 +46,11 @@ typedef struct gdr_factor_stats {
 typedef struct gdr_factor gdr_factor;
 
 gdr_solver_opts gdr_solver_opts_default(void);
+/* Threads of the libraries behind the solver, process-wide: OpenBLAS threads, and CHOLMOD's
+ * OpenMP loops (nthreads 1: none; else dynamic teams of at most the idle cores). Call it before
+ * the first BLAS call (the CLI does, from --threads); a factorisation with opts.nthreads > 0
+ * applies it again. nthreads < 1 leaves the libraries' defaults. */
+void gdr_solver_set_threads(int nthreads);
 
 /* Analyse and factorise A = L L^T (A symmetric upper CSC, borrowed; not kept).
  * On a matrix that is not positive definite, or whose pivot ratio d_j / A_jj drops below

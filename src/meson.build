@@ -36,6 +36,7 @@ gdr_sources = files(
   'laneload.c',
   'modalstress.c',
   'passage.c',
+  'passage_corr.c',
   'passage_deck.c',
   'passage_output.c',
   'info.c',

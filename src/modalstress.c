@@ -23,6 +23,9 @@ void gdr_mstress_destroy(gdr_mstress **ms)
   free((*ms)->xc);
   free((*ms)->B);
   free((*ms)->dofs);
+  free((*ms)->live);
+  free((*ms)->full);
+  free((*ms)->eoff);
   free(*ms);
   *ms = NULL;
 }
@@ -56,8 +59,13 @@ int gdr_mstress_create(const gdr_model *model, gdr_mstress **out)
   ms->xc = malloc(sizeof(double) * (size_t)ne);
   ms->B = gdr_mem_alloc(sizeof(double) * (size_t)ne * GDR_MS_ROWS * GDR_SHELL_NDOF);
   ms->dofs = malloc(sizeof(int) * (size_t)ne * GDR_SHELL_NDOF);
-  GDR_CHECK_GOTO(rc, fail, ms->order && ms->block && ms->xc && ms->B && ms->dofs, GDR_ERR_NOMEM,
-                 "stress fields: out of memory for %d elements", ne);
+  ms->live = malloc(sizeof(int) * (size_t)ms->nrow);
+  ms->full = malloc(sizeof(int) * (size_t)ms->nrow);
+  ms->eoff = malloc(sizeof(int) * ((size_t)ne + 1));
+  GDR_CHECK_GOTO(rc, fail,
+                 ms->order && ms->block && ms->xc && ms->B && ms->dofs && ms->live && ms->full &&
+                     ms->eoff,
+                 GDR_ERR_NOMEM, "stress fields: out of memory for %d elements", ne);
   for (int e = 0; e < ne; e++) {
     const gdr_element *el = &model->elems[e];
     double x = 0.0;
@@ -77,7 +85,7 @@ int gdr_mstress_create(const gdr_model *model, gdr_mstress **out)
     gdr_shell_props p;
     gdr_assembly_elem_coords(model, e, X);
     gdr_assembly_elem_props(model, e, &p);
-    double *Be = ms->B + (size_t)k * GDR_MS_ROWS * GDR_SHELL_NDOF;
+    double Bf[GDR_MS_ROWS * GDR_SHELL_NDOF]; /* all 18 rows, column-major */
     memset(ue, 0, sizeof ue);
     for (int d = 0; d < GDR_SHELL_NDOF; d++) {
       ue[d] = 1.0;
@@ -90,11 +98,34 @@ int gdr_mstress_create(const gdr_model *model, gdr_mstress **out)
         goto fail;
       }
       for (int s = 0; s < 3; s++) {
-        memcpy(Be + (size_t)d * GDR_MS_ROWS + 6 * s, st[s], 6 * sizeof(double));
+        memcpy(Bf + (size_t)d * GDR_MS_ROWS + 6 * s, st[s], 6 * sizeof(double));
       }
       ms->dofs[(size_t)k * GDR_SHELL_NDOF + d] = 6 * el->node[d / 6] + d % 6;
     }
+    /* keep the rows that any displacement can make nonzero (exact zeros: ZZ of a horizontal
+     * element, and its transverse shear at the faces) */
+    ms->eoff[k] = ms->nlive;
+    int nl = 0, rows[GDR_MS_ROWS];
+    for (int i = 0; i < GDR_MS_ROWS; i++) {
+      int any = 0;
+      for (int d = 0; d < GDR_SHELL_NDOF && !any; d++) {
+        any = Bf[(size_t)d * GDR_MS_ROWS + i] != 0.0;
+      }
+      ms->live[(size_t)k * GDR_MS_ROWS + i] = any ? ms->nlive + nl : -1;
+      if (any) {
+        ms->full[ms->nlive + nl] = k * GDR_MS_ROWS + i;
+        rows[nl++] = i;
+      }
+    }
+    double *Be = ms->B + (size_t)ms->nlive * GDR_SHELL_NDOF;
+    for (int d = 0; d < GDR_SHELL_NDOF; d++) {
+      for (int i = 0; i < nl; i++) {
+        Be[(size_t)d * nl + i] = Bf[(size_t)d * GDR_MS_ROWS + rows[i]];
+      }
+    }
+    ms->nlive += nl;
   }
+  ms->eoff[ne] = ms->nlive;
   free(kx);
   *out = ms;
   return 0;
@@ -104,11 +135,20 @@ fail:
   return rc;
 }
 
-void gdr_mstress_apply_blocks(const gdr_mstress *ms, int k0, int k1, int nf, const double *U,
-                              size_t ldu, double *S, size_t lds, double *work)
+/* Element k's live rows of nf fields: work (24 x nf) gathered from U (column-major, ldu) or Ut
+ * (row-major, nf per DOF), then S (nlive_k x nf, lds) = B_k work. */
+static void apply_elem(const gdr_mstress *ms, int k, int nf, const double *U, size_t ldu,
+                       int rowmajor, double *S, size_t lds, double *work)
 {
-  for (int k = k0; k < k1; k++) {
-    const int *dof = ms->dofs + (size_t)k * GDR_SHELL_NDOF;
+  const int *dof = ms->dofs + (size_t)k * GDR_SHELL_NDOF;
+  if (rowmajor) {
+    for (int d = 0; d < GDR_SHELL_NDOF; d++) {
+      const double *u = U + (size_t)dof[d] * (size_t)nf;
+      for (int f = 0; f < nf; f++) {
+        work[(size_t)f * GDR_SHELL_NDOF + d] = u[f];
+      }
+    }
+  } else {
     for (int f = 0; f < nf; f++) {
       const double *u = U + (size_t)f * ldu;
       double *w = work + (size_t)f * GDR_SHELL_NDOF;
@@ -116,31 +156,44 @@ void gdr_mstress_apply_blocks(const gdr_mstress *ms, int k0, int k1, int nf, con
         w[d] = u[dof[d]];
       }
     }
-    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, GDR_MS_ROWS, nf, GDR_SHELL_NDOF, 1.0,
-                ms->B + (size_t)k * GDR_MS_ROWS * GDR_SHELL_NDOF, GDR_MS_ROWS, work, GDR_SHELL_NDOF,
-                0.0, S + (size_t)(k - k0) * GDR_MS_ROWS, (int)lds);
+  }
+  int nl = ms->eoff[k + 1] - ms->eoff[k];
+  if (nl > 0) {
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, nl, nf, GDR_SHELL_NDOF, 1.0,
+                ms->B + (size_t)ms->eoff[k] * GDR_SHELL_NDOF, nl, work, GDR_SHELL_NDOF, 0.0, S,
+                (int)lds);
   }
 }
 
 void gdr_mstress_apply(const gdr_mstress *ms, int nf, const double *U, size_t ldu, double *S,
                        size_t lds, double *work)
 {
-  gdr_mstress_apply_blocks(ms, 0, ms->nelems, nf, U, ldu, S, lds, work);
-}
-
-void gdr_mstress_apply_rowmajor(const gdr_mstress *ms, int nf, const double *Ut, double *S,
-                                size_t lds, double *work)
-{
+  double *sl = work + (size_t)GDR_SHELL_NDOF * nf; /* the element's live rows */
   for (int k = 0; k < ms->nelems; k++) {
-    const int *dof = ms->dofs + (size_t)k * GDR_SHELL_NDOF;
-    for (int d = 0; d < GDR_SHELL_NDOF; d++) {
-      const double *u = Ut + (size_t)dof[d] * (size_t)nf;
-      for (int f = 0; f < nf; f++) {
-        work[(size_t)f * GDR_SHELL_NDOF + d] = u[f];
+    apply_elem(ms, k, nf, U, ldu, 0, sl, GDR_MS_ROWS, work);
+    const int *live = ms->live + (size_t)k * GDR_MS_ROWS;
+    int l0 = ms->eoff[k];
+    for (int f = 0; f < nf; f++) {
+      double *out = S + (size_t)f * lds + (size_t)k * GDR_MS_ROWS;
+      for (int i = 0; i < GDR_MS_ROWS; i++) {
+        out[i] = live[i] >= 0 ? sl[(size_t)f * GDR_MS_ROWS + (size_t)(live[i] - l0)] : 0.0;
       }
     }
-    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, GDR_MS_ROWS, nf, GDR_SHELL_NDOF, 1.0,
-                ms->B + (size_t)k * GDR_MS_ROWS * GDR_SHELL_NDOF, GDR_MS_ROWS, work, GDR_SHELL_NDOF,
-                0.0, S + (size_t)k * GDR_MS_ROWS, (int)lds);
+  }
+}
+
+void gdr_mstress_apply_live(const gdr_mstress *ms, int nf, const double *U, size_t ldu,
+                            double *S, size_t lds, double *work)
+{
+  for (int k = 0; k < ms->nelems; k++) {
+    apply_elem(ms, k, nf, U, ldu, 0, S + ms->eoff[k], lds, work);
+  }
+}
+
+void gdr_mstress_apply_live_rowmajor(const gdr_mstress *ms, int nf, const double *Ut, double *S,
+                                     size_t lds, double *work)
+{
+  for (int k = 0; k < ms->nelems; k++) {
+    apply_elem(ms, k, nf, Ut, 0, 1, S + ms->eoff[k], lds, work);
   }
 }

@@ -21,11 +21,12 @@
 #include "girder/solver.h"
 #include "girder/sparse.h"
 #include "girder/timing.h"
+#include "passage_corr.h"
 #include "passage_internal.h"
 
 #define PSG_TILE_ELEMS 256 /* element blocks per row tile (18 rows each) [-] */
 #define PSG_TILE_STEPS 64  /* time steps per tile [-] */
-#define PSG_CHUNK 32       /* correction fields evaluated per pass [-] */
+#define PSG_THREADS 2      /* envelope and correction-stress threads (the machine's 2 cores) [-] */
 #define PSG_SPAN_TOL 0.01  /* |L_beam / L_shell - 1| above this is warned about [-] */
 
 void psg_result_free(psg_result *r)
@@ -140,54 +141,17 @@ static void integrate(int M, long nt, const double *omega, double zeta, double h
 
 /* ------------------------------------------------------------------ the computation */
 
-/* correction stress fields, sparse by field: the rows of field f are idx[off[f] .. off[f+1]-1]
- * (increasing) with values val[...] */
-typedef struct corr_store {
-  int nf;      /* fields (lanes x stations) */
-  size_t *off; /* nf + 1 offsets */
-  int *idx;    /* stored rows */
-  double *val; /* stored values [Pa/N] */
-  size_t nval;
-} corr_store;
-
-static void corr_free(corr_store *c)
-{
-  free(c->off);
-  free(c->idx);
-  free(c->val);
-}
-
-/* first stored entry of field f at or after row r */
-static size_t corr_lower(const corr_store *c, int f, int r)
-{
-  size_t lo = c->off[f], hi = c->off[f + 1];
-  while (lo < hi) {
-    size_t mid = lo + (hi - lo) / 2;
-    if (c->idx[mid] < r) {
-      lo = mid + 1;
-    } else {
-      hi = mid;
-    }
-  }
-  return lo;
-}
-
-/* value of field f at row r (0 if not stored) */
-static double corr_at(const corr_store *c, int f, int r)
-{
-  size_t p = corr_lower(c, f, r);
-  return (p < c->off[f + 1] && c->idx[p] == r) ? c->val[p] : 0.0;
-}
-
 typedef struct work {
   int M, nd, nc, nfield;
   long nt, it0;
   gdr_laneload *ll;
   gdr_mstress *ms;
-  double *S;  /* nrow x M */
+  double *S;  /* nlive x M: modal stresses on the live rows of ms */
+  double *emx, *emn; /* nlive: envelope of the live rows [Pa] */
+  int *eimx, *eimn;  /* nlive: their steps */
   double *G;  /* nfield x M: phi_j . g_f */
   double *Rd; /* nd x nfield correction displacement fields */
-  corr_store cs;
+  psg_corr cs;
   double *P, *Q, *Ps, *Qs; /* M x nt modal forces and coordinates, dynamic and static */
   int *ce_n;               /* nt: correction entries of a step */
   int *ce_f;               /* nt x 2 nc: field */
@@ -200,9 +164,13 @@ static void work_free(work *w)
   gdr_laneload_destroy(&w->ll);
   gdr_mstress_destroy(&w->ms);
   free(w->S);
+  free(w->emx);
+  free(w->emn);
+  free(w->eimx);
+  free(w->eimn);
   free(w->G);
   free(w->Rd);
-  corr_free(&w->cs);
+  psg_corr_free(&w->cs);
   free(w->P);
   free(w->Q);
   free(w->Ps);
@@ -492,61 +460,6 @@ done:
   return rc;
 }
 
-/* stress of the correction fields; entries below tol x the field's own peak are left out */
-static int correction_stress(const psg_spec *sp, work *w)
-{
-  int nrow = w->ms->nrow, nf = w->nfield;
-  corr_store *c = &w->cs;
-  c->nf = nf;
-  c->off = calloc((size_t)nf + 1, sizeof(size_t));
-  double *tmp = gdr_mem_alloc(sizeof(double) * (size_t)nrow * PSG_CHUNK);
-  double *wk = malloc(sizeof(double) * GDR_SHELL_NDOF * PSG_CHUNK);
-  double *ut = gdr_mem_alloc(sizeof(double) * (size_t)w->nd * PSG_CHUNK);
-  /* at most nrow entries per field: reserve that (huge pages); only what is written is
-   * faulted in, and nothing is copied on growth */
-  size_t cap = (size_t)nrow * (size_t)nf + 1;
-  c->val = gdr_mem_alloc(sizeof(double) * cap);
-  c->idx = gdr_mem_alloc(sizeof(int) * cap);
-  int rc = (c->off && tmp && wk && ut && c->val && c->idx) ? 0 : GDR_ERR_NOMEM;
-  for (int f0 = 0; f0 < nf && rc == 0; f0 += PSG_CHUNK) {
-    int nb = nf - f0 < PSG_CHUNK ? nf - f0 : PSG_CHUNK;
-    /* fields of the chunk row-major: an element's gather then reads contiguous memory */
-    for (int g0 = 0; g0 < w->nd; g0 += 512) {
-      int g1 = g0 + 512 < w->nd ? g0 + 512 : w->nd;
-      for (int b = 0; b < nb; b++) {
-        const double *rf = w->Rd + (size_t)(f0 + b) * w->nd;
-        for (int g = g0; g < g1; g++) {
-          ut[(size_t)g * nb + b] = rf[g];
-        }
-      }
-    }
-    gdr_mstress_apply_rowmajor(w->ms, nb, ut, tmp, (size_t)nrow, wk);
-    for (int b = 0; b < nb && rc == 0; b++) {
-      const double *col = tmp + (size_t)b * nrow;
-      double peak = 0.0;
-      for (int r = 0; r < nrow; r++) {
-        peak = fmax(peak, fabs(col[r]));
-      }
-      double thr = sp->corr_tol * peak;
-      for (int r = 0; r < nrow; r++) {
-        if (fabs(col[r]) > thr) {
-          c->idx[c->nval] = r;
-          c->val[c->nval++] = col[r];
-        }
-      }
-      c->off[f0 + b + 1] = c->nval;
-    }
-  }
-  free(tmp);
-  free(wk);
-  free(ut);
-  if (rc < 0) {
-    return gdr_error_push(rc, __func__, __FILE__, __LINE__,
-                          "*PASSAGE: out of memory for correction stresses");
-  }
-  return 0;
-}
-
 /* modal forces and correction coefficients of every passage step, dynamic and static */
 static int load_histories(const psg_spec *sp, double x0, work *w)
 {
@@ -615,20 +528,29 @@ typedef struct mon_map {
   int col; /* first column in r->mon */
 } mon_map;
 
-/* Row tiles first, first + stride, ... of the envelope. Tiles own disjoint rows of every output
- * (envelopes, frames, element monitors), so workers never write the same memory and the result
- * does not depend on how tiles are shared out. */
+/* value of full row i from a tile's column holding the live rows l0 .. */
+static inline double row_value(const gdr_mstress *ms, const double *col, int l0, int i)
+{
+  int l = ms->live[i];
+  return l >= 0 ? col[l - l0] : 0.0;
+}
+
+/* Row tiles first, first + stride, ... of the envelope, each PSG_TILE_ELEMS element blocks (their
+ * live rows). Tiles own disjoint rows of every output (envelopes, frames, element monitors), so
+ * workers never write the same memory and the result does not depend on how tiles are shared
+ * out. The envelopes of live rows are kept in w->emx .. (live-row order) and expanded after. */
 static int tile_rows(const psg_spec *sp, work *w, psg_result *r, const mon_map *mm,
                      const int *frame_of, int first, int stride)
 {
-  int nrow = w->ms->nrow, M = w->M, ncol = r->nmoncol;
+  const gdr_mstress *ms = w->ms;
+  int nlive = ms->nlive, nrow = ms->nrow, M = w->M, ncol = r->nmoncol, ne = ms->nelems;
   long nt = w->nt;
-  int RB = PSG_TILE_ELEMS * GDR_MS_ROWS, TB = PSG_TILE_STEPS;
+  int RB = PSG_TILE_ELEMS * GDR_MS_ROWS, GB = PSG_TILE_ELEMS * 3, TB = PSG_TILE_STEPS;
   double *C = malloc(sizeof(double) * (size_t)RB * TB);
-  double *J2 = malloc(sizeof(double) * (size_t)(RB / 6) * TB);
-  double *old = malloc(sizeof(double) * (size_t)(2 * RB + 2 * (RB / 6)));
-  size_t *tile_start = malloc(sizeof(size_t) * ((size_t)w->cs.nf + 1));
-  double *omx = old, *omn = old + RB, *ovmx = old + 2 * RB, *ovmn = old + 2 * RB + RB / 6;
+  double *J2 = malloc(sizeof(double) * (size_t)GB * TB);
+  double *old = malloc(sizeof(double) * (size_t)(2 * RB + 2 * GB));
+  int *tile_start = malloc(sizeof(int) * ((size_t)w->cs.nf + 1));
+  double *omx = old, *omn = old + RB, *ovmx = old + 2 * RB, *ovmn = old + 2 * RB + GB;
   if (!C || !J2 || !old || !tile_start) {
     free(C);
     free(J2);
@@ -636,15 +558,16 @@ static int tile_rows(const psg_spec *sp, work *w, psg_result *r, const mon_map *
     free(tile_start);
     return GDR_ERR_NOMEM; /* reported by tile_loop: workers do not touch the error chain */
   }
-  for (int r0 = first * RB; r0 < nrow; r0 += stride * RB) {
-    int rb = nrow - r0 < RB ? nrow - r0 : RB;
-    double *mx = r->env_max + r0, *mn = r->env_min + r0;
-    int *imx = r->env_imax + r0, *imn = r->env_imin + r0;
-    int g0 = r0 / 6, ng = rb / 6;
+  for (int k0 = first * PSG_TILE_ELEMS; k0 < ne; k0 += stride * PSG_TILE_ELEMS) {
+    int k1 = ne - k0 < PSG_TILE_ELEMS ? ne : k0 + PSG_TILE_ELEMS;
+    int l0 = ms->eoff[k0], rb = ms->eoff[k1] - l0;
+    double *mx = w->emx + l0, *mn = w->emn + l0;
+    int *imx = w->eimx + l0, *imn = w->eimn + l0;
+    int g0 = 3 * k0, ng = 3 * (k1 - k0);
     double *vmx = r->mis_max + g0, *vmn = r->mis_min + g0;
     int *ivmx = r->mis_imax + g0, *ivmn = r->mis_imin + g0;
     for (int f = 0; f < w->cs.nf; f++) {
-      tile_start[f] = corr_lower(&w->cs, f, r0);
+      tile_start[f] = psg_corr_first_run(&w->cs, f, l0);
     }
     memcpy(omx, mx, sizeof(double) * (size_t)rb);
     memcpy(omn, mn, sizeof(double) * (size_t)rb);
@@ -652,8 +575,10 @@ static int tile_rows(const psg_spec *sp, work *w, psg_result *r, const mon_map *
     memcpy(ovmn, vmn, sizeof(double) * (size_t)ng);
     for (long t0 = 0; t0 < nt; t0 += TB) {
       int tb = nt - t0 < TB ? (int)(nt - t0) : TB;
-      cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, rb, tb, M, 1.0, w->S + r0, nrow,
-                  w->Q + (size_t)t0 * M, M, 0.0, C, rb);
+      if (rb > 0) {
+        cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, rb, tb, M, 1.0, w->S + l0, nlive,
+                    w->Q + (size_t)t0 * M, M, 0.0, C, rb);
+      }
       for (int b = 0; b < tb; b++) {
         long n = t0 + b;
         double *col = C + (size_t)b * rb;
@@ -661,13 +586,7 @@ static int tile_rows(const psg_spec *sp, work *w, psg_result *r, const mon_map *
           const int *ef = w->ce_f + (size_t)n * 2 * w->nc;
           const double *ec = w->ce_c + (size_t)n * 2 * w->nc;
           for (int e = 0; e < w->ce_n[n]; e++) {
-            const corr_store *cs = &w->cs;
-            int f = ef[e];
-            double cf = ec[e];
-            size_t p = tile_start[f], end = cs->off[f + 1];
-            for (; p < end && cs->idx[p] < r0 + rb; p++) {
-              col[cs->idx[p] - r0] += cf * cs->val[p];
-            }
+            psg_corr_axpy(&w->cs, ef[e], tile_start[ef[e]], l0, rb, ec[e], col);
           }
         }
         /* extremes by value only (vectorisable); their times are found after the tile */
@@ -678,7 +597,10 @@ static int tile_rows(const psg_spec *sp, work *w, psg_result *r, const mon_map *
         }
         double *j2b = J2 + (size_t)b * ng;
         for (int g = 0; g < ng; g++) {
-          const double *s = col + 6 * g;
+          double s[6];
+          for (int c = 0; c < 6; c++) {
+            s[c] = row_value(ms, col, l0, 6 * (g0 + g) + c);
+          }
           double a = s[0] - s[1], bb = s[1] - s[2], c = s[2] - s[0];
           double j2 =
               0.5 * (a * a + bb * bb + c * c) + 3.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]);
@@ -687,15 +609,21 @@ static int tile_rows(const psg_spec *sp, work *w, psg_result *r, const mon_map *
           vmn[g] = j2 < vmn[g] ? j2 : vmn[g];
         }
         for (int k = 0; k < sp->nmon; k++) {
-          if (sp->mon[k].kind == PSG_MON_ELEMENT && mm[k].row >= r0 && mm[k].row < r0 + rb) {
+          int row = mm[k].row;
+          if (sp->mon[k].kind == PSG_MON_ELEMENT && row >= k0 * GDR_MS_ROWS &&
+              row < k1 * GDR_MS_ROWS) {
             double *o = r->mon + (size_t)n * ncol + mm[k].col;
-            const double *s = col + (mm[k].row - r0);
-            memcpy(o, s, 6 * sizeof(double));
-            o[6] = gdr_mises(s);
+            for (int c = 0; c < 6; c++) {
+              o[c] = row_value(ms, col, l0, row + c);
+            }
+            o[6] = gdr_mises(o);
           }
         }
         if (frame_of[n] >= 0) {
-          memcpy(r->frame_s + (size_t)frame_of[n] * nrow + r0, col, sizeof(double) * rb);
+          double *fs = r->frame_s + (size_t)frame_of[n] * nrow;
+          for (int k = 0; k < rb; k++) {
+            fs[ms->full[l0 + k]] = col[k]; /* the other rows stay zero */
+          }
         }
       }
       /* times of the extremes that changed in this tile: their first occurrence */
@@ -758,7 +686,6 @@ static void *tile_worker(void *arg)
 
 /* The envelope over PSG_THREADS workers (the calling thread is one of them); falls back to one
  * thread if a worker cannot be started. */
-#define PSG_THREADS 2
 static int tile_loop(const psg_spec *sp, work *w, psg_result *r, const mon_map *mm,
                      const int *frame_of)
 {
@@ -925,14 +852,15 @@ static int passage_compute(const gdr_model *m, int step, const psg_spec *sp,
   int nrow = w->ms->nrow;
   r->ms = w->ms;
   r->nrow = nrow;
-  w->S = gdr_mem_alloc(sizeof(double) * (size_t)nrow * M);
+  int nlive = w->ms->nlive;
+  w->S = gdr_mem_alloc(sizeof(double) * ((size_t)nlive * M + 1));
   double *wk = malloc(sizeof(double) * GDR_SHELL_NDOF * (size_t)M);
   if (!w->S || !wk) {
     free(wk);
     return gdr_error_push(GDR_ERR_NOMEM, __func__, __FILE__, __LINE__,
                           "*PASSAGE: out of memory for %d modal stress fields", M);
   }
-  gdr_mstress_apply(w->ms, M, modes->phi, nd, w->S, (size_t)nrow, wk);
+  gdr_mstress_apply_live(w->ms, M, modes->phi, nd, w->S, (size_t)nlive, wk);
   free(wk);
   r->t_operators = gdr_wtime() - tset - r->t_vbi;
   if (sp->correction) {
@@ -942,9 +870,9 @@ static int passage_compute(const gdr_model *m, int step, const psg_spec *sp,
     r->corr_factor_reused = reused;
     r->t_corr_solve = gdr_wtime() - tc;
     tc = gdr_wtime();
-    GDR_CALL(correction_stress(sp, w));
+    GDR_CALL(psg_corr_build(&w->cs, w->ms, w->Rd, w->nd, w->nfield, sp->corr_tol, PSG_THREADS));
     r->t_corr_stress = gdr_wtime() - tc;
-    r->corr_fill = (double)w->cs.nval / ((double)nrow * w->nfield);
+    r->corr_fill = (double)w->cs.nval / ((double)nlive * w->nfield);
     r->nfield = w->nfield;
   }
   r->t_setup = gdr_wtime() - tset - r->t_vbi;
@@ -987,15 +915,19 @@ static int passage_compute(const gdr_model *m, int step, const psg_spec *sp,
   r->mis_imax = calloc((size_t)ng, sizeof(int));
   r->mis_imin = calloc((size_t)ng, sizeof(int));
   int *frame_of = malloc(sizeof(int) * (size_t)w->nt);
+  w->emx = malloc(sizeof(double) * ((size_t)nlive + 1));
+  w->emn = malloc(sizeof(double) * ((size_t)nlive + 1));
+  w->eimx = calloc((size_t)nlive + 1, sizeof(int));
+  w->eimn = calloc((size_t)nlive + 1, sizeof(int));
   if (!r->env_max || !r->env_min || !r->env_imax || !r->env_imin || !r->mis_max || !r->mis_min ||
-      !r->mis_imax || !r->mis_imin || !frame_of) {
+      !r->mis_imax || !r->mis_imin || !frame_of || !w->emx || !w->emn || !w->eimx || !w->eimn) {
     free(frame_of);
     return gdr_error_push(GDR_ERR_NOMEM, __func__, __FILE__, __LINE__,
                           "*PASSAGE: out of memory for envelopes");
   }
-  for (int k = 0; k < nrow; k++) {
-    r->env_max[k] = -HUGE_VAL;
-    r->env_min[k] = HUGE_VAL;
+  for (int k = 0; k < nlive; k++) {
+    w->emx[k] = -HUGE_VAL;
+    w->emn[k] = HUGE_VAL;
   }
   for (int g = 0; g < ng; g++) {
     r->mis_max[g] = -HUGE_VAL;
@@ -1010,7 +942,7 @@ static int passage_compute(const gdr_model *m, int step, const psg_spec *sp,
     frame_of[n] = (every > 0 && n % every == 0) ? r->nframes++ : -1;
   }
   r->frame_it = malloc(sizeof(int) * ((size_t)r->nframes + 1));
-  r->frame_s = gdr_mem_alloc(sizeof(double) * ((size_t)r->nframes * nrow + 1));
+  r->frame_s = gdr_mem_calloc((size_t)r->nframes * nrow + 1, sizeof(double));
   r->frame_u = gdr_mem_calloc((size_t)r->nframes * nd + 1, sizeof(double));
   /* monitor columns: element 7 (tensor + Mises), node 3 (ux uy uz) */
   mon_map mm[PSG_MAXMON];
@@ -1039,6 +971,15 @@ static int passage_compute(const gdr_model *m, int step, const psg_spec *sp,
   int rc = tile_loop(sp, w, r, mm, frame_of);
   free(frame_of);
   GDR_CALL(rc);
+  /* envelopes of every row: a row that is zero in every field is zero at every step (its
+   * extreme first reached at step 0) */
+  for (int k = 0; k < nrow; k++) {
+    int l = w->ms->live[k];
+    r->env_max[k] = l >= 0 ? w->emx[l] : 0.0;
+    r->env_min[k] = l >= 0 ? w->emn[l] : 0.0;
+    r->env_imax[k] = l >= 0 ? w->eimx[l] : 0;
+    r->env_imin[k] = l >= 0 ? w->eimn[l] : 0;
+  }
   for (int g = 0; g < ng; g++) {
     r->mis_max[g] = sqrt(fmax(r->mis_max[g], 0.0));
     r->mis_min[g] = sqrt(fmax(r->mis_min[g], 0.0));
@@ -1148,11 +1089,12 @@ static int passage_compute(const gdr_model *m, int step, const psg_spec *sp,
       best = k;
     }
   }
+  int lbest = w->ms->live[best];
   for (int j = 0; j < M; j++) {
-    aphi[j] = w->S[(size_t)j * nrow + best];
+    aphi[j] = lbest >= 0 ? w->S[(size_t)j * nlive + lbest] : 0.0;
   }
   for (int f = 0; f < w->nfield && sp->correction; f++) {
-    ar[f] = corr_at(&w->cs, f, best);
+    ar[f] = lbest >= 0 ? psg_corr_at(&w->cs, f, lbest) : 0.0;
   }
   functional_history(w, aphi, ar, 0, sp->correction, hist);
   r->sx_peak_static = -HUGE_VAL;

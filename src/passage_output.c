@@ -361,7 +361,7 @@ int psg_write(const char *stepdir, const gdr_model *m, const psg_spec *sp, psg_r
             r->f_beam, sp->ntraffic, sp->dt);
     fprintf(log,
             "  shell: %d modes, zeta %.3g, %s integration, static correction %s (%d fields, "
-            "%.1f %% of their entries above CORRECTION TOL %.0e), %d steps\n",
+            "%.1f %% of their nonzero rows stored at CORRECTION TOL %.0e), %d steps\n",
             r->nmodes, sp->zeta, sp->integration == PSG_EXACT ? "exact" : "Newmark",
             sp->correction ? "mode acceleration" : "none", r->nfield, 100.0 * r->corr_fill,
             sp->corr_tol, r->nt);

@@ -163,8 +163,42 @@ START_TEST(test_stress_operator)
   for (size_t g = 0; g < 2 * nd; g++) {
     u[g] = 1e-4 * sin(2.385 * (double)g + 0.3) * (1.0 + 0.1 * (double)(g % 7));
   }
-  double *S = malloc(sizeof(double) * (size_t)ms->nrow * 2), work[48];
+  double *S = malloc(sizeof(double) * (size_t)ms->nrow * 2), work[84];
   gdr_mstress_apply(ms, 2, u, nd, S, (size_t)ms->nrow, work);
+  /* live rows: the same values; every other row is zero (and is so in the element's own
+   * stress of a random displacement); a horizontal element drops ZZ and face shear, 7 rows */
+  double *Sl = malloc(sizeof(double) * (size_t)ms->nlive * 2);
+  double *Ut = malloc(sizeof(double) * nd * 2), *Sr = malloc(sizeof(double) * (size_t)ms->nlive * 2);
+  for (size_t g = 0; g < nd; g++) {
+    Ut[2 * g] = u[g];
+    Ut[2 * g + 1] = u[nd + g];
+  }
+  gdr_mstress_apply_live(ms, 2, u, nd, Sl, (size_t)ms->nlive, work);
+  gdr_mstress_apply_live_rowmajor(ms, 2, Ut, Sr, (size_t)ms->nlive, work);
+  ck_assert_int_lt(ms->nlive, ms->nrow);
+  ck_assert_int_eq(ms->eoff[ms->nelems], ms->nlive);
+  for (int f = 0; f < 2; f++) {
+    for (int i = 0; i < ms->nrow; i++) {
+      int l = ms->live[i];
+      double full = S[(size_t)f * ms->nrow + i];
+      if (l < 0) {
+        ck_assert_double_eq(full, 0.0);
+      } else {
+        ck_assert_int_eq(ms->full[l], i);
+        ck_assert_double_eq(Sl[(size_t)f * ms->nlive + l], full);
+        ck_assert_double_eq(Sr[(size_t)f * ms->nlive + l], full);
+      }
+    }
+  }
+  int top = nearest_element(m, 20.0, -1.5, 0.0);
+  int ndead = 0;
+  for (int i = 0; i < GDR_MS_ROWS; i++) {
+    ndead += ms->live[(size_t)ms->block[top] * GDR_MS_ROWS + i] < 0;
+  }
+  ck_assert_int_eq(ndead, 7);
+  free(Sl);
+  free(Sr);
+  free(Ut);
   double maxerr = 0.0, scale = 0.0;
   for (int e = 0; e < m->nelems; e += 37) {
     double X[4][3], ue[24], st[3][6], sec[8];

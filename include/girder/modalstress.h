@@ -21,8 +21,13 @@ typedef struct gdr_mstress {
   int *order; /* nelems: element of row block k [-]; owned */
   int *block; /* nelems: row block of element e (inverse of order) [-]; owned */
   double *xc; /* nelems: centroid x of row block k [m]; owned */
-  double *B;  /* nelems x 18 x 24, column-major per element, row block order [Pa/m, Pa/rad];
-                 owned */
+  int nlive;  /* rows that are not identically zero [-] */
+  int *live;  /* nrow: live row of each row, -1 where every field is exactly zero (ZZ of a
+                 horizontal element, its transverse shear at the faces) [-]; owned */
+  int *full;  /* nlive: row of each live row, increasing [-]; owned */
+  int *eoff;  /* nelems + 1: first live row of row block k [-]; owned */
+  double *B;  /* the operators of the live rows: block k is (eoff[k+1] - eoff[k]) x 24,
+                 column-major, at B + 24 eoff[k] [Pa/m, Pa/rad]; owned */
   int *dofs;  /* nelems x 24 global DOFs of row block k [-]; owned */
 } gdr_mstress;
 
@@ -31,18 +36,18 @@ int gdr_mstress_create(const gdr_model *model, gdr_mstress **out);
 void gdr_mstress_destroy(gdr_mstress **ms);
 
 /* S (nrow x nf, leading dimension lds) = stresses of the nf full-DOF fields U (6 nnodes x nf,
- * leading dimension ldu) [Pa]. work: 24 nf doubles. */
+ * leading dimension ldu) [Pa]. work: 42 nf doubles. */
 void gdr_mstress_apply(const gdr_mstress *ms, int nf, const double *U, size_t ldu, double *S,
                        size_t lds, double *work);
 
-/* Same for the row blocks k0 .. k1-1 only: rows 18 k0 .. 18 k1 - 1 of S are written at
- * S[0 ..] (S then holds 18 (k1 - k0) rows per column, leading dimension lds). */
-void gdr_mstress_apply_blocks(const gdr_mstress *ms, int k0, int k1, int nf, const double *U,
-                              size_t ldu, double *S, size_t lds, double *work);
+/* Same for the live rows only: S is nlive x nf (the other rows are zero for every field).
+ * work: 24 nf doubles. */
+void gdr_mstress_apply_live(const gdr_mstress *ms, int nf, const double *U, size_t ldu,
+                            double *S, size_t lds, double *work);
 
-/* Same as gdr_mstress_apply with the fields stored row-major (Ut[dof nf + f], nd x nf), so
+/* Same as gdr_mstress_apply_live with the fields stored row-major (Ut[dof nf + f], nd x nf), so
  * that an element's gather reads contiguous rows instead of nf strided columns. */
-void gdr_mstress_apply_rowmajor(const gdr_mstress *ms, int nf, const double *Ut, double *S,
-                                size_t lds, double *work);
+void gdr_mstress_apply_live_rowmajor(const gdr_mstress *ms, int nf, const double *Ut, double *S,
+                                     size_t lds, double *work);
 
 #endif

@@ -1,4 +1,5 @@
-/* test_sparse.c — triplet assembly, compression with duplicate summation, symv, pattern sums.
+/* test_sparse.c — triplet assembly, compression with duplicate summation, symv, pattern sums,
+ * zero-free copies.
  * Dense references are built alongside; one timing test checks FE-size assembly speed. */
 #include <math.h>
 #include <stdio.h>
@@ -187,6 +188,69 @@ START_TEST(test_add)
 }
 END_TEST
 
+/* symv on columns with and without a stored diagonal (the diagonal, when stored, is the last
+ * entry of its column), an empty column, and the zero-free copy. */
+START_TEST(test_symv_diagonal_and_nonzero_copy)
+{
+  /* upper pattern of a 5 x 5: column 0 (0,0); 1 empty; 2 (0,2) (2,2); 3 (1,3) (2,3) without
+   * diagonal; 4 (0,4) (3,4) (4,4); explicit zeros at (2,2) and (1,3) */
+  int ii[] = {0, 0, 2, 1, 2, 0, 3, 4};
+  int jj[] = {0, 2, 2, 3, 3, 4, 4, 4};
+  double vv[] = {2.0, -0.5, 0.0, 0.0, 1.25, 0.75, -2.0, 3.5};
+  gdr_csc *a = make(5, ii, jj, vv, 8), *z = NULL;
+  ck_assert_uint_eq(gdr_csc_nnz(a), 8);
+  double dense[5][5] = {{0}};
+  for (int k = 0; k < 8; k++) {
+    dense[ii[k]][jj[k]] = vv[k];
+    dense[jj[k]][ii[k]] = vv[k];
+  }
+  double x[5] = {0.3, -1.1, 2.0, 0.7, -0.45}, y[5], yz[5];
+  gdr_csc_symv(a, x, y);
+  for (int i = 0; i < 5; i++) {
+    double s = 0.0;
+    for (int j = 0; j < 5; j++) {
+      s += dense[i][j] * x[j];
+    }
+    ck_assert_double_eq_tol(y[i], s, 1e-14);
+  }
+  ck_assert_int_eq(gdr_csc_copy_nonzero(a, &z), 0);
+  ck_assert_uint_eq(gdr_csc_nnz(z), 6);
+  ck_assert_int_eq(z->symmetric_upper, 1);
+  int cp[] = {0, 1, 1, 2, 3, 6};
+  int ri[] = {0, 0, 2, 0, 3, 4};
+  for (int j = 0; j <= 5; j++) {
+    ck_assert_int_eq(z->colptr[j], cp[j]);
+  }
+  for (int p = 0; p < 6; p++) {
+    ck_assert_int_eq(z->rowidx[p], ri[p]);
+    ck_assert(z->val[p] != 0.0);
+  }
+  /* dropping zeros changes no product */
+  gdr_csc_symv(z, x, yz);
+  for (int i = 0; i < 5; i++) {
+    ck_assert(yz[i] == y[i]);
+  }
+  gdr_csc_destroy(&z);
+  /* an all-zero matrix keeps its order and no entries */
+  for (size_t p = 0; p < gdr_csc_nnz(a); p++) {
+    a->val[p] = 0.0;
+  }
+  ck_assert_int_eq(gdr_csc_copy_nonzero(a, &z), 0);
+  ck_assert_int_eq(z->n, 5);
+  ck_assert_uint_eq(gdr_csc_nnz(z), 0);
+  gdr_csc_symv(z, x, yz);
+  for (int i = 0; i < 5; i++) {
+    ck_assert(yz[i] == 0.0);
+  }
+  gdr_csc_destroy(&z);
+  gdr_csc_destroy(&a);
+  gdr_error_clear();
+  ck_assert_int_eq(gdr_csc_copy_nonzero(NULL, &z), GDR_ERR_ARG);
+  ck_assert_ptr_null(z);
+  gdr_error_clear();
+}
+END_TEST
+
 static double wall(void)
 {
   struct timespec ts;
@@ -249,6 +313,7 @@ int main(void)
   tcase_add_test(tc, test_random_against_dense);
   tcase_add_test(tc, test_errors);
   tcase_add_test(tc, test_add);
+  tcase_add_test(tc, test_symv_diagonal_and_nonzero_copy);
   tcase_add_test(tc, test_assembly_speed);
   suite_add_tcase(s, tc);
   Suite *all[] = {s, NULL};

@@ -44,6 +44,10 @@ int gdr_csc_from_triplets_chunked(const gdr_triplets *t, size_t chunk, gdr_csc *
 /* y = A x for a symmetric upper-stored matrix (y must not alias x). */
 void gdr_csc_symv(const gdr_csc *a, const double *x, double *y);
 
+/* Copy of a without its explicitly stored zeros (same order, same symmetry flag): a consistent
+ * shell mass assembled on the stiffness pattern is three quarters zeros. [out] *out owned. */
+int gdr_csc_copy_nonzero(const gdr_csc *a, gdr_csc **out);
+
 /* Diagonal entry A(j,j) (0 if not stored). */
 double gdr_csc_diag(const gdr_csc *a, int j);
 

@@ -1,7 +1,8 @@
 /* assembly.c — global shell matrices: the node-block sparsity pattern of the mesh (each pair of
  * nodes sharing an element couples 6 x 6 DOFs), direct scatter of element matrices into it,
- * and restriction to the free equations (the CSparse compress-and-sum idea, with the pattern
- * known beforehand so no triplets are sorted). */
+ * over all DOFs or straight onto the free equations, and restriction of a full matrix to the
+ * free equations (the CSparse compress-and-sum idea, with the pattern known beforehand so no
+ * triplets are sorted). */
 #include "girder/assembly.h"
 
 #include <stdio.h>
@@ -99,7 +100,69 @@ static int upper_adjacency(const gdr_model *model, int **adj_ptr_out, int **adj_
   return 0;
 }
 
-int gdr_assembly_pattern(const gdr_model *model, gdr_csc **out)
+/* Where each node's DOFs sit in an assembled matrix: first[i] is the index of node i's first
+ * kept DOF, bit d of mask[i] says whether DOF d is kept. Kept DOFs of a node have consecutive
+ * indices, in increasing DOF order, and indices increase with the node: all 6 n DOFs (first =
+ * 6 i), or the free equations of a DOF map (numbered node by node, dofmap.c). */
+typedef struct layout {
+  int *first;
+  unsigned char *mask;
+} layout;
+
+static void layout_free(layout *L)
+{
+  free(L->first);
+  free(L->mask);
+  L->first = NULL;
+  L->mask = NULL;
+}
+
+static int layout_create(const gdr_model *model, const gdr_dofmap *map, layout *L)
+{
+  int nn = model->nnodes;
+  L->first = malloc(sizeof(int) * ((size_t)nn + 1));
+  L->mask = malloc((size_t)nn + 1);
+  if (!L->first || !L->mask) {
+    layout_free(L);
+    GDR_CHECK(0, GDR_ERR_NOMEM, "out of memory for the DOF layout");
+  }
+  if (map) {
+    GDR_CHECK(map->nnodes == nn, GDR_ERR_ARG, "DOF map of %d nodes for a model of %d nodes",
+              map->nnodes, nn);
+  }
+  for (int i = 0; i < nn; i++) {
+    if (!map) {
+      L->first[i] = 6 * i;
+      L->mask[i] = 0x3f;
+      continue;
+    }
+    L->first[i] = -1;
+    L->mask[i] = 0;
+    for (int d = 0; d < 6; d++) {
+      int q = map->eq[6 * i + d];
+      if (q >= 0) {
+        if (L->first[i] < 0) {
+          L->first[i] = q;
+        }
+        L->mask[i] |= (unsigned char)(1u << d);
+      }
+    }
+  }
+  return 0;
+}
+
+static int popcount6(unsigned m)
+{
+  int c = 0;
+  for (int d = 0; d < 6; d++) {
+    c += (int)((m >> d) & 1u);
+  }
+  return c;
+}
+
+/* The node-block pattern on layout L, order n: column (j, b) holds the kept DOFs of every node
+ * i < j sharing an element with j, then node j's own kept DOFs a <= b. */
+static int pattern_on(const gdr_model *model, const layout *L, int n, gdr_csc **out)
 {
   *out = NULL;
   int *aptr = NULL, *adj = NULL;
@@ -107,48 +170,92 @@ int gdr_assembly_pattern(const gdr_model *model, gdr_csc **out)
   int nn = model->nnodes;
   size_t nnz = 0;
   for (int j = 0; j < nn; j++) {
-    int c = aptr[j + 1] - aptr[j];
-    if (c > 0) {
-      nnz += (size_t)36 * (size_t)(c - 1) + 21; /* off-diagonal blocks + upper diagonal block */
+    int cj = popcount6(L->mask[j]);
+    size_t off = 0; /* kept DOFs of the coupled nodes i < j */
+    int self = 0;
+    for (int k = aptr[j]; k < aptr[j + 1]; k++) {
+      int i = adj[k];
+      if (i < j) {
+        off += (size_t)popcount6(L->mask[i]);
+      } else {
+        self = 1;
+      }
     }
+    nnz += (size_t)cj * off + (self ? (size_t)cj * (size_t)(cj + 1) / 2 : 0);
   }
   gdr_csc *A = NULL;
-  int rc = gdr_csc_create(6 * nn, nnz, &A);
+  int rc = gdr_csc_create(n, nnz, &A);
   if (rc < 0) {
     free(aptr);
     free(adj);
     return rc;
   }
   size_t p = 0;
+  int col = 0;
   for (int j = 0; j < nn; j++) {
-    int c = aptr[j + 1] - aptr[j];
+    unsigned mj = L->mask[j];
     for (int b = 0; b < 6; b++) {
-      A->colptr[6 * j + b] = (int)p;
-      for (int k = 0; k < c; k++) {
-        int i = adj[aptr[j] + k];
+      if (!((mj >> b) & 1u)) {
+        continue;
+      }
+      A->colptr[col++] = (int)p;
+      for (int k = aptr[j]; k < aptr[j + 1]; k++) {
+        int i = adj[k];
+        unsigned mi = L->mask[i];
         int rows = (i == j) ? b + 1 : 6;
+        int r = L->first[i];
         for (int a = 0; a < rows; a++) {
-          A->rowidx[p] = 6 * i + a;
-          A->val[p] = 0.0;
-          p++;
+          if ((mi >> a) & 1u) {
+            A->rowidx[p] = r++;
+            A->val[p] = 0.0;
+            p++;
+          }
         }
       }
     }
   }
-  A->colptr[6 * nn] = (int)p;
+  A->colptr[n] = (int)p;
   A->symmetric_upper = 1;
   free(aptr);
   free(adj);
+  if (col != n || p != nnz) {
+    gdr_csc_destroy(&A);
+    GDR_CHECK(0, GDR_ERR_ARG, "DOF layout gives %d columns and %zu entries, expected %d and %zu",
+              col, p, n, nnz);
+  }
   *out = A;
   return 0;
 }
 
-/* Position of node block row i within the column group of node j, by bisection on the rows of
- * column 6 j (rows are 6 i' + a, ascending). */
-static int block_offset(const gdr_csc *A, int i, int j)
+int gdr_assembly_pattern(const gdr_model *model, gdr_csc **out)
 {
-  int lo = A->colptr[6 * j], hi = A->colptr[6 * j + 1] - 1;
-  int target = 6 * i;
+  *out = NULL;
+  layout L = {NULL, NULL};
+  GDR_CALL(layout_create(model, NULL, &L));
+  int rc = pattern_on(model, &L, 6 * model->nnodes, out);
+  layout_free(&L);
+  return rc;
+}
+
+int gdr_assembly_pattern_eq(const gdr_model *model, const gdr_dofmap *map, gdr_csc **out)
+{
+  *out = NULL;
+  GDR_CHECK(map, GDR_ERR_ARG, "NULL DOF map");
+  layout L = {NULL, NULL};
+  GDR_CALL(layout_create(model, map, &L));
+  int rc = pattern_on(model, &L, map->neq, out);
+  layout_free(&L);
+  return rc;
+}
+
+/* Position of node block row i within the column group of node j, by bisection on the rows of
+ * node j's first column (rows ascending; every column of j has the same blocks i < j, and the
+ * diagonal block comes last). */
+static int block_offset(const gdr_csc *A, const layout *L, int i, int j)
+{
+  int c = L->first[j];
+  int lo = A->colptr[c], hi = A->colptr[c + 1] - 1;
+  int target = L->first[i];
   while (lo <= hi) {
     int mid = (lo + hi) / 2;
     int r = A->rowidx[mid];
@@ -157,27 +264,44 @@ static int block_offset(const gdr_csc *A, int i, int j)
     } else if (r > target) {
       hi = mid - 1;
     } else {
-      return mid - A->colptr[6 * j];
+      return mid - A->colptr[c];
     }
   }
   return -1;
 }
 
-static void scatter(gdr_csc *A, const int node[4], const double *Ke)
+/* Adds the element matrix Ke (24 x 24, node-major) of the element on node[] to A. Each stored
+ * entry receives its element contributions in element order whatever the layout, so a matrix
+ * assembled on the free equations equals the free block of the full one bit for bit. */
+static void scatter(gdr_csc *A, const layout *L, const int node[4], const double *Ke)
 {
   for (int a = 0; a < 4; a++) {
     for (int b = 0; b < 4; b++) {
       int i = node[a], j = node[b];
-      if (i > j) {
+      unsigned mi = L->mask[i], mj = L->mask[j];
+      if (i > j || !mi || !mj) {
         continue;
       }
-      int off = block_offset(A, i, j);
+      int off = block_offset(A, L, i, j);
+      int c = L->first[j];
       for (int cb = 0; cb < 6; cb++) {
-        double *col = A->val + A->colptr[6 * j + cb] + off;
+        if (!((mj >> cb) & 1u)) {
+          continue;
+        }
+        double *col = A->val + A->colptr[c++] + off;
         int rows = (i == j) ? cb + 1 : 6;
         const double *ke = Ke + (6 * b + cb);
-        for (int ra = 0; ra < rows; ra++) {
-          col[ra] += ke[(6 * a + ra) * GDR_SHELL_NDOF];
+        if (mi == 0x3f) {
+          for (int ra = 0; ra < rows; ra++) {
+            col[ra] += ke[(6 * a + ra) * GDR_SHELL_NDOF];
+          }
+        } else {
+          int k = 0;
+          for (int ra = 0; ra < rows; ra++) {
+            if ((mi >> ra) & 1u) {
+              col[k++] += ke[(6 * a + ra) * GDR_SHELL_NDOF];
+            }
+          }
         }
       }
     }
@@ -192,9 +316,49 @@ static int element_failed(const gdr_model *model, int e, int rc)
                         model->elems[e].id, where, gdr_error_last());
 }
 
-static int assemble(const gdr_model *model, int what, int lumped, gdr_csc *A)
+/* M r_d of the element for the unit translations r_d (d = x, y, z), added to mr (3 x ld,
+ * d-major) at the rows L keeps, and r_d' Me r_d added to total[d]. r_d is 1 on DOF d of every
+ * node of the element (all active, prescribed or not), as a rigid ground motion moves the
+ * supports too. Each (row, column) pair reads the triangle of Me that scatter stores, so the
+ * products are those of the assembled matrix up to the order of the additions. */
+static void translation_products(const layout *L, const int node[4], const double *Me,
+                                 double *mr, int ld, double total[3])
+{
+  for (int a = 0; a < 4; a++) {
+    int i = node[a];
+    unsigned mi = L->mask[i];
+    int r = L->first[i];
+    for (int ra = 0; ra < 6; ra++) {
+      int kept = (int)((mi >> ra) & 1u);
+      int k = 6 * a + ra;
+      for (int d = 0; d < 3; d++) {
+        double s = 0.0;
+        for (int b = 0; b < 4; b++) {
+          int j = node[b], l = 6 * b + d;
+          int upper = i < j || (i == j && ra <= d);
+          s += upper ? Me[(size_t)k * GDR_SHELL_NDOF + (size_t)l]
+                     : Me[(size_t)l * GDR_SHELL_NDOF + (size_t)k];
+        }
+        if (kept) {
+          mr[(size_t)d * (size_t)ld + (size_t)r] += s;
+        }
+        if (ra == d) {
+          total[d] += s;
+        }
+      }
+      r += kept;
+    }
+  }
+}
+
+static int assemble(const gdr_model *model, const layout *L, int what, int lumped, gdr_csc *A,
+                    double *mr, double total[3])
 {
   memset(A->val, 0, sizeof(double) * (size_t)A->colptr[A->n]);
+  if (mr) {
+    memset(mr, 0, sizeof(double) * 3 * (size_t)A->n);
+    total[0] = total[1] = total[2] = 0.0;
+  }
   double Ke[GDR_SHELL_NDOF * GDR_SHELL_NDOF];
   for (int e = 0; e < model->nelems; e++) {
     double X[4][3];
@@ -206,19 +370,50 @@ static int assemble(const gdr_model *model, int what, int lumped, gdr_csc *A)
     if (rc < 0) {
       return element_failed(model, e, rc);
     }
-    scatter(A, model->elems[e].node, Ke);
+    scatter(A, L, model->elems[e].node, Ke);
+    if (mr) {
+      translation_products(L, model->elems[e].node, Ke, mr, A->n, total);
+    }
   }
   return 0;
 }
 
+static int assemble_on(const gdr_model *model, const gdr_dofmap *map, int what, int lumped,
+                       gdr_csc *A, double *mr, double total[3])
+{
+  GDR_CHECK(A, GDR_ERR_ARG, "NULL matrix");
+  int n = map ? map->neq : 6 * model->nnodes;
+  GDR_CHECK(A->n == n, GDR_ERR_ARG, "matrix of order %d for %d %s", A->n, n,
+            map ? "free equations" : "DOFs");
+  layout L = {NULL, NULL};
+  GDR_CALL(layout_create(model, map, &L));
+  int rc = assemble(model, &L, what, lumped, A, mr, total);
+  layout_free(&L);
+  return rc;
+}
+
 int gdr_assembly_stiffness(const gdr_model *model, gdr_csc *A)
 {
-  return assemble(model, 0, 0, A);
+  return assemble_on(model, NULL, 0, 0, A, NULL, NULL);
 }
 
 int gdr_assembly_mass(const gdr_model *model, int lumped, gdr_csc *A)
 {
-  return assemble(model, 1, lumped, A);
+  return assemble_on(model, NULL, 1, lumped, A, NULL, NULL);
+}
+
+int gdr_assembly_stiffness_eq(const gdr_model *model, const gdr_dofmap *map, gdr_csc *A)
+{
+  GDR_CHECK(map, GDR_ERR_ARG, "NULL DOF map");
+  return assemble_on(model, map, 0, 0, A, NULL, NULL);
+}
+
+int gdr_assembly_mass_eq(const gdr_model *model, const gdr_dofmap *map, int lumped, gdr_csc *A,
+                         double *mr, double total[3])
+{
+  GDR_CHECK(map, GDR_ERR_ARG, "NULL DOF map");
+  GDR_CHECK(!mr || total, GDR_ERR_ARG, "translation products without total masses");
+  return assemble_on(model, map, 1, lumped, A, mr, total);
 }
 
 int gdr_assembly_restrict(const gdr_csc *A, const gdr_dofmap *map, gdr_csc **out)

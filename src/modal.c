@@ -1,5 +1,5 @@
-/* modal.c — frequency step: assemble K and M (consistent or lumped), restrict to the free
- * equations, solve by shift-invert Lanczos, then per mode the generalised mass, participation
+/* modal.c — frequency step: assemble K and M (consistent or lumped) on the free equations,
+ * solve by shift-invert Lanczos, then per mode the generalised mass, participation
  * factors and effective masses (Chopra, Dynamics of Structures, ch. 13), residuals and the
  * bridge mode class. */
 #include "girder/modal.h"
@@ -58,21 +58,28 @@ int gdr_modal_solve(const gdr_model *model, const gdr_step *step, const gdr_solv
   int rc = 0;
   GDR_CALL(check_density(model));
   gdr_dofmap *map = NULL;
-  gdr_csc *K = NULL, *M = NULL, *Kf = NULL, *Mf = NULL;
+  gdr_csc *Kf = NULL, *Mf = NULL;
   gdr_eigen_result *er = NULL;
   gdr_modal_result *r = NULL;
-  double *rv = NULL, *mr = NULL;
+  double *mr = NULL;
   int *group = NULL;
   size_t nd = 6 * (size_t)model->nnodes;
+  double total_mass[3] = {0, 0, 0};
 
+  /* Both matrices straight on the free equations, the mass first on the stiffness pattern and
+   * then copied without its zeros (box40: 781,359 stored, 178,752 nonzero), so the stiffness
+   * reuses the same arrays. Full-DOF K and M, their restriction and the full mass pattern took
+   * 28 MB more of fresh memory, and first touches are expensive (docs/modal.md). The mass pass
+   * also gives M r for the unit translations, which the participation factors need. */
   double t0 = gdr_wtime();
   GDR_CALL_GOTO(rc, done, gdr_dofmap_create(model, step, &map));
-  GDR_CALL_GOTO(rc, done, gdr_assembly_pattern(model, &K));
-  GDR_CALL_GOTO(rc, done, gdr_csc_copy_pattern(K, &M)); /* same mesh graph */
-  GDR_CALL_GOTO(rc, done, gdr_assembly_stiffness(model, K));
-  GDR_CALL_GOTO(rc, done, gdr_assembly_mass(model, step->lumped_mass, M));
-  GDR_CALL_GOTO(rc, done, gdr_assembly_restrict(K, map, &Kf));
-  GDR_CALL_GOTO(rc, done, gdr_assembly_restrict(M, map, &Mf));
+  mr = calloc(3 * (size_t)map->neq + 1, sizeof(double));
+  GDR_CHECK_GOTO(rc, done, mr, GDR_ERR_NOMEM, "out of memory for modal results");
+  GDR_CALL_GOTO(rc, done, gdr_assembly_pattern_eq(model, map, &Kf));
+  GDR_CALL_GOTO(rc, done,
+                gdr_assembly_mass_eq(model, map, step->lumped_mass, Kf, mr, total_mass));
+  GDR_CALL_GOTO(rc, done, gdr_csc_copy_nonzero(Kf, &Mf));
+  GDR_CALL_GOTO(rc, done, gdr_assembly_stiffness_eq(model, map, Kf));
   double t_asm = gdr_wtime() - t0;
   int neq = map->neq;
   GDR_CHECK_GOTO(rc, done, step->nmodes >= 1, GDR_ERR_PARSE,
@@ -115,24 +122,9 @@ int gdr_modal_solve(const gdr_model *model, const gdr_step *step, const gdr_solv
   r->stats = er->stats;
   r->mode = calloc((size_t)er->nev + 1, sizeof *r->mode);
   r->phi = calloc((size_t)er->nev * nd + 1, sizeof(double));
-  rv = calloc(nd + 1, sizeof(double));
-  mr = calloc(3 * nd + 1, sizeof(double));
-  GDR_CHECK_GOTO(rc, done, r->mode && r->phi && rv && mr, GDR_ERR_NOMEM,
-                 "out of memory for modal results");
-  /* M r_d for unit translations (full DOFs; only free equations move) and total masses */
+  GDR_CHECK_GOTO(rc, done, r->mode && r->phi, GDR_ERR_NOMEM, "out of memory for modal results");
   for (int d = 0; d < 3; d++) {
-    memset(rv, 0, sizeof(double) * nd);
-    for (size_t g = 0; g < nd; g++) {
-      if (g % 6 == (size_t)d && map->active[g]) {
-        rv[g] = 1.0;
-      }
-    }
-    gdr_csc_symv(M, rv, mr + (size_t)d * nd);
-    double tm = 0.0;
-    for (size_t g = 0; g < nd; g++) {
-      tm += rv[g] * mr[(size_t)d * nd + g];
-    }
-    r->total_mass[d] = tm;
+    r->total_mass[d] = total_mass[d];
   }
   double lmax = 0.0;
   for (int k = 0; k < er->nev; k++) {
@@ -166,9 +158,11 @@ int gdr_modal_solve(const gdr_model *model, const gdr_step *step, const gdr_solv
     double s = umax > 0 ? 1.0 / umax : 1.0;
     m->gen_mass = s * s;
     for (int d = 0; d < 3; d++) {
+      /* phi' M r_d: phi vanishes off the free equations */
       double l = 0.0;
-      for (size_t g = 0; g < nd; g++) {
-        l += ph[g] * mr[(size_t)d * nd + g];
+      const double *mrd = mr + (size_t)d * (size_t)neq;
+      for (int q = 0; q < neq; q++) {
+        l += pe[q] * mrd[q];
       }
       m->part[d] = l / s; /* (s phi' M r) / (s^2 phi' M phi) */
       m->eff_mass[d] = l * l;
@@ -210,12 +204,9 @@ done:
   }
   gdr_modal_result_destroy(&r);
   gdr_eigen_result_destroy(&er);
-  gdr_csc_destroy(&K);
-  gdr_csc_destroy(&M);
   gdr_csc_destroy(&Kf);
   gdr_csc_destroy(&Mf);
   gdr_dofmap_destroy(&map);
-  free(rv);
   free(mr);
   free(group);
   return rc;

@@ -2,13 +2,18 @@
  * tools/gen_modal_verification.py) through the girder CLI: NAFEMS FV52 shell variant against
  * the Mindlin closed form, the thin simply supported plate against Kirchhoff, the free-floating
  * plate (rigid-body modes, mesh convergence), the frequencies.csv / modes.pvd contract, and the
- * frequency-step input errors (benchmarks.md section 4, issue 3 sections 1 and 4). */
+ * frequency-step input errors (benchmarks.md section 4, issue 3 sections 1 and 4); and the
+ * frequency step's assembly on the free equations against the restricted full-DOF matrices. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
+#include "girder/assembly.h"
+#include "girder/dofmap.h"
+#include "girder/error.h"
+#include "girder/input.h"
 #include "testutil.h"
 
 #define FREQ_HEADER                                                                                \
@@ -452,6 +457,151 @@ static int run_fail(const char *deck, char **out)
   return tu_run_girder(args, out);
 }
 
+/* ---- assembly on the free equations ---- */
+
+/* Warped S4 and S4R elements (node offsets couple translations and rotations in the mass), node
+ * lists not in ascending order, an unused node, a fully fixed node and partly fixed ones. */
+static const char *ASM_DECK =
+    "*HEADING\n"
+    "assembly on the free equations\n"
+    "*NODE\n"
+    "1, 0, 0, 0\n"
+    "2, 1, 0, 0.02\n"
+    "3, 2, 0, 0\n"
+    "4, 0, 1, 0.03\n"
+    "5, 1, 1, 0\n"
+    "6, 2, 1.1, 0.04\n"
+    "7, 0, 2, 0\n"
+    "8, 1, 2, 0.03\n"
+    "9, 2, 2, 0\n"
+    "10, 5, 5, 5\n"
+    "*ELEMENT, TYPE=S4, ELSET=EA\n"
+    "1, 1, 2, 5, 4\n"
+    "2, 6, 5, 2, 3\n"
+    "*ELEMENT, TYPE=S4R, ELSET=EB\n"
+    "3, 8, 7, 4, 5\n"
+    "4, 5, 6, 9, 8\n"
+    "*MATERIAL, NAME=STEEL\n"
+    "*ELASTIC\n"
+    "200e9, 0.3\n"
+    "*DENSITY\n"
+    "7850\n"
+    "*SHELL SECTION, ELSET=EA, MATERIAL=STEEL\n"
+    "0.02\n"
+    "*SHELL SECTION, ELSET=EB, MATERIAL=STEEL\n"
+    "0.03\n"
+    "*BOUNDARY\n"
+    "1, 1, 6\n"
+    "3, 3, 3\n"
+    "7, 1, 3\n"
+    "9, 2, 2\n"
+    "9, 5, 6\n"
+    "*STEP\n"
+    "*FREQUENCY\n"
+    "3\n"
+    "*END STEP\n";
+
+static void assert_same_matrix(const gdr_csc *a, const gdr_csc *b, const char *what)
+{
+  ck_assert_int_eq(a->n, b->n);
+  ck_assert_int_eq(a->symmetric_upper, b->symmetric_upper);
+  for (int j = 0; j <= a->n; j++) {
+    ck_assert_msg(a->colptr[j] == b->colptr[j], "%s: colptr[%d] %d vs %d", what, j, a->colptr[j],
+                  b->colptr[j]);
+  }
+  for (size_t p = 0; p < gdr_csc_nnz(a); p++) {
+    ck_assert_msg(a->rowidx[p] == b->rowidx[p], "%s: row of entry %zu", what, p);
+    ck_assert_msg(a->val[p] == b->val[p], "%s: entry %zu is %.17g vs %.17g", what, p, a->val[p],
+                  b->val[p]);
+  }
+}
+
+START_TEST(test_assembly_free_equations)
+{
+  const char *dir = tu_scratch_dir("modal-asm");
+  char path[1100];
+  snprintf(path, sizeof path, "%s/asm.inp", dir);
+  ck_assert_int_eq(tu_write_file(path, ASM_DECK), 0);
+  gdr_input *in = NULL;
+  ck_assert_msg(gdr_input_read(path, &in) == 0, "%s: %s", path, gdr_error_last());
+  const gdr_model *model = in->model;
+  gdr_dofmap *map = NULL;
+  ck_assert_int_eq(gdr_dofmap_create(model, &model->steps[0], &map), 0);
+  ck_assert_int_eq(map->neq, 9 * 6 - 6 - 1 - 3 - 3);
+
+  gdr_csc *K = NULL, *M = NULL, *Kr = NULL, *Mr = NULL, *Kq = NULL, *Mq = NULL;
+  ck_assert_int_eq(gdr_assembly_pattern(model, &K), 0);
+  ck_assert_int_eq(gdr_assembly_pattern(model, &M), 0);
+  ck_assert_int_eq(gdr_assembly_pattern_eq(model, map, &Kq), 0);
+  ck_assert_int_eq(gdr_assembly_restrict(K, map, &Kr), 0);
+  assert_same_matrix(Kq, Kr, "pattern");
+  gdr_csc_destroy(&Kr);
+  ck_assert_int_eq(gdr_assembly_pattern_eq(model, map, &Mq), 0);
+
+  ck_assert_int_eq(gdr_assembly_stiffness(model, K), 0);
+  ck_assert_int_eq(gdr_assembly_stiffness_eq(model, map, Kq), 0);
+  ck_assert_int_eq(gdr_assembly_restrict(K, map, &Kr), 0);
+  assert_same_matrix(Kq, Kr, "stiffness");
+
+  size_t nd = (size_t)map->ndof, neq = (size_t)map->neq;
+  double *rv = calloc(nd, sizeof *rv), *y = calloc(nd, sizeof *y);
+  double *mr = calloc(3 * neq, sizeof *mr);
+  ck_assert(rv && y && mr);
+  for (int lumped = 0; lumped < 2; lumped++) {
+    ck_assert_int_eq(gdr_assembly_mass(model, lumped, M), 0);
+    double total[3] = {-1, -1, -1};
+    ck_assert_int_eq(gdr_assembly_mass_eq(model, map, lumped, Mq, mr, total), 0);
+    ck_assert_int_eq(gdr_assembly_restrict(M, map, &Mr), 0);
+    assert_same_matrix(Mq, Mr, lumped ? "lumped mass" : "consistent mass");
+    gdr_csc_destroy(&Mr);
+    /* M r_d on the full matrix, r_d = 1 on DOF d of the active nodes (the fixed ones too) */
+    for (int d = 0; d < 3; d++) {
+      for (size_t g = 0; g < nd; g++) {
+        rv[g] = (g % 6 == (size_t)d && map->active[g]) ? 1.0 : 0.0;
+      }
+      gdr_csc_symv(M, rv, y);
+      double tm = 0.0, ymax = 0.0;
+      for (size_t g = 0; g < nd; g++) {
+        tm += rv[g] * y[g];
+        ymax = fmax(ymax, fabs(y[g]));
+      }
+      ck_assert_msg(fabs(total[d] - tm) <= 1e-13 * tm, "total mass %d: %.17g vs %.17g", d,
+                    total[d], tm);
+      for (size_t q = 0; q < neq; q++) {
+        double ref = y[map->eq_dof[q]];
+        ck_assert_msg(fabs(mr[(size_t)d * neq + q] - ref) <= 1e-13 * ymax,
+                      "M r_%d at equation %zu: %.17g vs %.17g", d, q, mr[(size_t)d * neq + q],
+                      ref);
+      }
+    }
+    /* the mass of the two sections, rho (t_A A_A + t_B A_B), in every direction */
+    ck_assert_double_gt(total[0], 0.0);
+    ck_assert_double_eq_tol(total[1], total[0], 1e-12 * total[0]);
+    ck_assert_double_eq_tol(total[2], total[0], 1e-12 * total[0]);
+  }
+  /* without the products, and the argument checks */
+  ck_assert_int_eq(gdr_assembly_mass_eq(model, map, 0, Mq, NULL, NULL), 0);
+  gdr_error_clear();
+  ck_assert_int_eq(gdr_assembly_stiffness_eq(model, map, K), GDR_ERR_ARG);
+  ck_assert_int_eq(gdr_assembly_mass(model, 0, Kq), GDR_ERR_ARG);
+  ck_assert_int_eq(gdr_assembly_mass_eq(model, map, 0, Mq, mr, NULL), GDR_ERR_ARG);
+  ck_assert_int_eq(gdr_assembly_pattern_eq(model, NULL, &Mr), GDR_ERR_ARG);
+  ck_assert_ptr_null(Mr);
+  gdr_error_clear();
+
+  free(rv);
+  free(y);
+  free(mr);
+  gdr_csc_destroy(&K);
+  gdr_csc_destroy(&M);
+  gdr_csc_destroy(&Kr);
+  gdr_csc_destroy(&Kq);
+  gdr_csc_destroy(&Mq);
+  gdr_dofmap_destroy(&map);
+  gdr_input_destroy(&in);
+}
+END_TEST
+
 /* Print the first "error:" line of a run's output. */
 static void print_error_line(const char *label, int status, const char *out)
 {
@@ -518,6 +668,9 @@ int main(void)
   tcase_add_loop_test(tp, test_freeplate_rigid, 0, 2);
   tcase_add_loop_test(tp, test_freeplate_convergence, 0, 2);
   suite_add_tcase(s, tp);
+  TCase *ta = tcase_create("assembly");
+  tcase_add_test(ta, test_assembly_free_equations);
+  suite_add_tcase(s, ta);
   TCase *te = tcase_create("errors");
   tcase_set_timeout(te, 60);
   tcase_add_test(te, test_err_nmodes);

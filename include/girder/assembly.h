@@ -1,6 +1,7 @@
 /* assembly.h — global stiffness and mass of the shell model in compressed sparse form.
  * Matrices are over all 6 n DOFs (global DOF 6 i + d), upper triangle, with the node-block
- * pattern of the mesh computed once; gdr_assembly_restrict keeps the free equations. */
+ * pattern of the mesh computed once; gdr_assembly_restrict keeps the free equations, and the
+ * _eq variants assemble on the free equations directly. */
 #ifndef GIRDER_ASSEMBLY_H
 #define GIRDER_ASSEMBLY_H
 
@@ -21,6 +22,16 @@ int gdr_assembly_pattern(const gdr_model *model, gdr_csc **out);
  * consistent). Element failures name the element and its deck line (GDR_ERR_ELEMENT). */
 int gdr_assembly_stiffness(const gdr_model *model, gdr_csc *A);
 int gdr_assembly_mass(const gdr_model *model, int lumped, gdr_csc *A);
+
+/* The same on the free equations of map (order map->neq): the pattern and values of
+ * gdr_assembly_restrict applied to the full-DOF matrix, bit for bit, without the full matrix.
+ * The mass variant also gives, when mr is not NULL, the products M r_d with the unit
+ * translations r_d (d = x, y, z; 1 on DOF d of every active node, prescribed ones included)
+ * on the free equations, mr[d neq + q], and the total masses total[d] = r_d' M r_d. */
+int gdr_assembly_pattern_eq(const gdr_model *model, const gdr_dofmap *map, gdr_csc **out);
+int gdr_assembly_stiffness_eq(const gdr_model *model, const gdr_dofmap *map, gdr_csc *A);
+int gdr_assembly_mass_eq(const gdr_model *model, const gdr_dofmap *map, int lumped, gdr_csc *A,
+                         double *mr, double total[3]);
 
 /* The free-equation block A_ff of a full-DOF matrix. [out] *out owned. */
 int gdr_assembly_restrict(const gdr_csc *A, const gdr_dofmap *map, gdr_csc **out);

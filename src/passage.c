@@ -418,7 +418,7 @@ static int correction_fields(const gdr_model *m, const gdr_step *step, const gdr
       }
     }
   }
-  GDR_CALL_GOTO(rc, done, gdr_factor_solve(kf, rhs, rhs, nf));
+  GDR_CALL_GOTO(rc, done, gdr_factor_solve_threads(kf, rhs, rhs, nf, PSG_THREADS));
   /* in place, last field and last DOF first: equation numbers increase with the DOF
    * (q <= g, checked), so every write lands at or after the entries still to be read */
   int inorder = 1;

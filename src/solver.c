@@ -4,6 +4,7 @@
 #include "girder/solver.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -560,6 +561,96 @@ int gdr_factor_solve(const gdr_factor *f, const double *b, double *x, int nrhs)
   w->n_solve_rhs += nrhs;
   GDR_CALL(check_cholmod(c, "solve"));
   GDR_CHECK(ok && xp == &X, GDR_ERR_NUMERIC, "CHOLMOD solve did not complete");
+  return 0;
+}
+
+/* Columns of one thread of gdr_factor_solve_threads, in chunks of at most GDR_SOLVE_CHUNK. */
+#define GDR_SOLVE_CHUNK 64
+typedef struct solve_job {
+  const gdr_factor *f;
+  const double *b;
+  double *x;
+  int c0, c1; /* columns */
+  int status; /* CHOLMOD status of the first failure, else CHOLMOD_OK */
+  int ok;
+} solve_job;
+
+static void *solve_worker(void *arg)
+{
+  solve_job *j = arg;
+  cholmod_common c;
+  cholmod_l_start(&c);
+  c.print = 0;
+  c.error_handler = NULL; /* the status is reported by the calling thread */
+  cholmod_dense *y = NULL, *e = NULL;
+  size_t n = (size_t)j->f->n;
+  j->ok = 1;
+  j->status = CHOLMOD_OK;
+  for (int c0 = j->c0; c0 < j->c1 && j->ok; c0 += GDR_SOLVE_CHUNK) {
+    int nc = j->c1 - c0 < GDR_SOLVE_CHUNK ? j->c1 - c0 : GDR_SOLVE_CHUNK;
+    cholmod_dense B, X;
+    memset(&B, 0, sizeof B);
+    B.nrow = n;
+    B.ncol = (size_t)nc;
+    B.nzmax = n * (size_t)nc;
+    B.d = n;
+    B.x = (double *)j->b + (size_t)c0 * n; /* read only */
+    B.xtype = CHOLMOD_REAL;
+    B.dtype = CHOLMOD_DOUBLE;
+    X = B;
+    X.x = j->x + (size_t)c0 * n;
+    cholmod_dense *xp = &X;
+    j->ok = cholmod_l_solve2(CHOLMOD_A, j->f->L, &B, NULL, &xp, NULL, &y, &e, &c) && xp == &X &&
+            c.status >= 0;
+    if (!j->ok) {
+      j->status = c.status;
+    }
+  }
+  cholmod_l_free_dense(&y, &c);
+  cholmod_l_free_dense(&e, &c);
+  cholmod_l_finish(&c);
+  return NULL;
+}
+
+int gdr_factor_solve_threads(const gdr_factor *f, const double *b, double *x, int nrhs,
+                             int nthreads)
+{
+  GDR_CHECK(f && b && x, GDR_ERR_ARG, "NULL factor or vector");
+  GDR_CHECK(f->ok, GDR_ERR_ARG, "solve with a factor whose last factorisation failed");
+  GDR_CHECK(nrhs >= 1, GDR_ERR_ARG, "nrhs must be >= 1, got %d", nrhs);
+  int nt = nthreads < 1 ? 1 : nthreads > GDR_SOLVE_THREADS ? GDR_SOLVE_THREADS : nthreads;
+  if (nt > nrhs) {
+    nt = nrhs;
+  }
+  solve_job job[GDR_SOLVE_THREADS];
+  pthread_t tid[GDR_SOLVE_THREADS];
+  int started[GDR_SOLVE_THREADS] = {0};
+  for (int k = 0; k < nt; k++) {
+    job[k] = (solve_job){f, b, x, (int)((long)nrhs * k / nt), (int)((long)nrhs * (k + 1) / nt),
+                         CHOLMOD_OK, 0};
+  }
+  double t0 = now_s();
+  for (int k = 1; k < nt; k++) {
+    started[k] = pthread_create(&tid[k], NULL, solve_worker, &job[k]) == 0;
+  }
+  solve_worker(&job[0]);
+  for (int k = 1; k < nt; k++) {
+    if (started[k]) {
+      pthread_join(tid[k], NULL);
+    } else {
+      solve_worker(&job[k]); /* no thread: its columns here */
+    }
+  }
+  f->w->t_solve += now_s() - t0;
+  f->w->n_solve_rhs += nrhs;
+  for (int k = 0; k < nt; k++) {
+    if (!job[k].ok) {
+      return gdr_error_push(job[k].status < 0 ? cholmod_to_gdr(job[k].status) : GDR_ERR_NUMERIC,
+                            __func__, __FILE__, __LINE__,
+                            "CHOLMOD solve of right-hand sides %d .. %d failed (status %d)",
+                            job[k].c0 + 1, job[k].c1, job[k].status);
+    }
+  }
   return 0;
 }
 

@@ -11,6 +11,7 @@
 #include "girder/assembly.h"
 #include "girder/dofmap.h"
 #include "girder/error.h"
+#include "girder/memory.h"
 #include "girder/timing.h"
 
 /* A mode whose omega^2 is below this fraction of the largest computed one, or below
@@ -121,7 +122,9 @@ int gdr_modal_solve(const gdr_model *model, const gdr_step *step, const gdr_solv
   r->t_assemble = t_asm;
   r->stats = er->stats;
   r->mode = calloc((size_t)er->nev + 1, sizeof *r->mode);
-  r->phi = calloc((size_t)er->nev * nd + 1, sizeof(double));
+  /* huge pages (memory.h): box40's 20 modes over all DOFs are 4.4 MB, 1,100 first-touch faults
+   * on 4 kB pages */
+  r->phi = gdr_mem_calloc((size_t)er->nev * nd + 1, sizeof(double));
   GDR_CHECK_GOTO(rc, done, r->mode && r->phi, GDR_ERR_NOMEM, "out of memory for modal results");
   for (int d = 0; d < 3; d++) {
     r->total_mass[d] = total_mass[d];

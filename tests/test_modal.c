@@ -602,6 +602,78 @@ START_TEST(test_assembly_free_equations)
 }
 END_TEST
 
+/* Entry by entry |a - b| <= tol max|b| (same pattern). */
+static void assert_close_matrix(const gdr_csc *a, const gdr_csc *b, double tol, const char *what)
+{
+  ck_assert_int_eq(a->n, b->n);
+  ck_assert_uint_eq(gdr_csc_nnz(a), gdr_csc_nnz(b));
+  double scale = 0.0;
+  for (size_t p = 0; p < gdr_csc_nnz(b); p++) {
+    scale = fmax(scale, fabs(b->val[p]));
+  }
+  for (int j = 0; j <= a->n; j++) {
+    ck_assert_int_eq(a->colptr[j], b->colptr[j]);
+  }
+  for (size_t p = 0; p < gdr_csc_nnz(a); p++) {
+    ck_assert_int_eq(a->rowidx[p], b->rowidx[p]);
+    ck_assert_msg(fabs(a->val[p] - b->val[p]) <= tol * scale, "%s: entry %zu is %.17g vs %.17g",
+                  what, p, a->val[p], b->val[p]);
+  }
+}
+
+/* A strip of 6 S4R elements along x, each a translated copy of the first (element length
+ * 0.1 m, so the offsets of the copies differ by the rounding of x), except the last, whose
+ * far corner is moved by 1e-7 m: a near-copy that must be computed, not taken from the cache
+ * (its matrix differs from the copies' by about 1e-7). */
+START_TEST(test_assembly_translated_copies)
+{
+  char deck[4096];
+  int len = snprintf(deck, sizeof deck, "*HEADING\ntranslated copies\n*NODE\n");
+  for (int i = 0; i <= 6; i++) {
+    double x = 0.1 * i + 3.7;
+    len += snprintf(deck + len, sizeof deck - (size_t)len, "%d, %.17g, 0, 0\n%d, %.17g, %.17g, %s\n",
+                    i + 1, x, i + 101, x, i == 6 ? 0.2500001 : 0.25, i % 2 ? "0.01" : "0");
+  }
+  len += snprintf(deck + len, sizeof deck - (size_t)len, "*ELEMENT, TYPE=S4R, ELSET=EALL\n");
+  for (int i = 0; i < 6; i++) {
+    len += snprintf(deck + len, sizeof deck - (size_t)len, "%d, %d, %d, %d, %d\n", i + 1, i + 1,
+                    i + 2, i + 102, i + 101);
+  }
+  snprintf(deck + len, sizeof deck - (size_t)len,
+           "*MATERIAL, NAME=STEEL\n*ELASTIC\n200e9, 0.3\n*DENSITY\n7850\n"
+           "*SHELL SECTION, ELSET=EALL, MATERIAL=STEEL\n0.01\n"
+           "*BOUNDARY\n1, 1, 6\n101, 1, 6\n*STEP\n*FREQUENCY\n2\n*END STEP\n");
+  const char *dir = tu_scratch_dir("modal-copies");
+  char path[1100];
+  snprintf(path, sizeof path, "%s/copies.inp", dir);
+  ck_assert_int_eq(tu_write_file(path, deck), 0);
+  gdr_input *in = NULL;
+  ck_assert_msg(gdr_input_read(path, &in) == 0, "%s: %s", path, gdr_error_last());
+  const gdr_model *model = in->model;
+  gdr_dofmap *map = NULL;
+  ck_assert_int_eq(gdr_dofmap_create(model, &model->steps[0], &map), 0);
+  gdr_csc *K = NULL, *Kr = NULL, *Kq = NULL;
+  ck_assert_int_eq(gdr_assembly_pattern(model, &K), 0);
+  ck_assert_int_eq(gdr_assembly_pattern_eq(model, map, &Kq), 0);
+  for (int what = 0; what < 3; what++) {
+    if (what == 0) {
+      ck_assert_int_eq(gdr_assembly_stiffness(model, K), 0);
+      ck_assert_int_eq(gdr_assembly_stiffness_eq(model, map, Kq), 0);
+    } else {
+      ck_assert_int_eq(gdr_assembly_mass(model, what - 1, K), 0);
+      ck_assert_int_eq(gdr_assembly_mass_eq(model, map, what - 1, Kq, NULL, NULL), 0);
+    }
+    ck_assert_int_eq(gdr_assembly_restrict(K, map, &Kr), 0);
+    assert_close_matrix(Kq, Kr, 1e-13, what == 0 ? "stiffness" : "mass");
+    gdr_csc_destroy(&Kr);
+  }
+  gdr_csc_destroy(&K);
+  gdr_csc_destroy(&Kq);
+  gdr_dofmap_destroy(&map);
+  gdr_input_destroy(&in);
+}
+END_TEST
+
 /* Print the first "error:" line of a run's output. */
 static void print_error_line(const char *label, int status, const char *out)
 {
@@ -670,6 +742,7 @@ int main(void)
   suite_add_tcase(s, tp);
   TCase *ta = tcase_create("assembly");
   tcase_add_test(ta, test_assembly_free_equations);
+  tcase_add_test(ta, test_assembly_translated_copies);
   suite_add_tcase(s, ta);
   TCase *te = tcase_create("errors");
   tcase_set_timeout(te, 60);

@@ -23,11 +23,14 @@ int gdr_assembly_pattern(const gdr_model *model, gdr_csc **out);
 int gdr_assembly_stiffness(const gdr_model *model, gdr_csc *A);
 int gdr_assembly_mass(const gdr_model *model, int lumped, gdr_csc *A);
 
-/* The same on the free equations of map (order map->neq): the pattern and values of
- * gdr_assembly_restrict applied to the full-DOF matrix, bit for bit, without the full matrix.
- * The mass variant also gives, when mr is not NULL, the products M r_d with the unit
- * translations r_d (d = x, y, z; 1 on DOF d of every active node, prescribed ones included)
- * on the free equations, mr[d neq + q], and the total masses total[d] = r_d' M r_d. */
+/* The same on the free equations of map (order map->neq): the pattern of gdr_assembly_restrict
+ * applied to the full-DOF matrix, without the full matrix. An element that is a translated copy
+ * of an earlier one of the same type and section (node offsets equal to the rounding of the
+ * coordinates) reuses its element matrix, so the values equal the restricted full ones to
+ * rounding, and bit for bit in a mesh without such copies. The mass variant also gives, when
+ * mr is not NULL, the products M r_d with the unit translations r_d (d = x, y, z; 1 on DOF d of
+ * every active node, prescribed ones included) on the free equations, mr[d neq + q], and the
+ * total masses total[d] = r_d' M r_d. */
 int gdr_assembly_pattern_eq(const gdr_model *model, const gdr_dofmap *map, gdr_csc **out);
 int gdr_assembly_stiffness_eq(const gdr_model *model, const gdr_dofmap *map, gdr_csc *A);
 int gdr_assembly_mass_eq(const gdr_model *model, const gdr_dofmap *map, int lumped, gdr_csc *A,

@@ -13,7 +13,6 @@
 #include <string.h>
 
 #include "girder/error.h"
-#include "girder/memory.h"
 
 void gdr_assembly_elem_props(const gdr_model *model, int e, gdr_shell_props *p)
 {
@@ -376,13 +375,18 @@ static void translation_products(const layout *L, const int node[4], const doubl
 typedef struct elem_cache {
   double tol, cell;
   int *tag;    /* per slot: 1 + type (0 or 1) + 2 section, 0 = empty */
+  int *pos;    /* per slot: its matrix in mat */
   double *off; /* per slot: the 9 offsets */
-  double *mat; /* per slot: the element matrix */
+  /* Matrices in the order the slots are first taken, so that only as many pages are touched
+   * as there are distinct elements (box40: 24, 110 kB of 2.4 MB), on 4 kB pages. */
+  double *mat;
+  int used;
 } elem_cache;
 
 static void cache_free(elem_cache *c)
 {
   free(c->tag);
+  free(c->pos);
   free(c->off);
   free(c->mat);
   memset(c, 0, sizeof *c);
@@ -401,9 +405,10 @@ static int cache_create(const gdr_model *model, elem_cache *c)
   c->cell = GDR_ASM_COPY_CELL * c->tol;
   size_t ns = GDR_ASM_COPY_SLOTS, nk = GDR_SHELL_NDOF * GDR_SHELL_NDOF;
   c->tag = calloc(ns, sizeof *c->tag);
+  c->pos = malloc(ns * sizeof *c->pos);
   c->off = malloc(ns * 9 * sizeof *c->off);
-  c->mat = gdr_mem_alloc(ns * nk * sizeof *c->mat);
-  if (!c->tag || !c->off || !c->mat) {
+  c->mat = malloc(ns * nk * sizeof *c->mat);
+  if (!c->tag || !c->pos || !c->off || !c->mat) {
     cache_free(c);
     GDR_CHECK(0, GDR_ERR_NOMEM, "out of memory for the element matrix cache");
   }
@@ -448,14 +453,17 @@ static double *cache_find(elem_cache *c, const gdr_model *model, int e, const do
     }
     if (same) {
       *hit = 1;
-      return c->mat + s * nk;
+      return c->mat + (size_t)c->pos[s] * nk;
     }
   }
   size_t s = empty != SIZE_MAX ? empty : (s0 + (size_t)e % GDR_ASM_COPY_PROBE) & mask;
+  if (c->tag[s] == 0) {
+    c->pos[s] = c->used++; /* at most one matrix per slot */
+  }
   c->tag[s] = tag;
   memcpy(c->off + 9 * s, off, sizeof off);
   *hit = 0;
-  return c->mat + s * nk;
+  return c->mat + (size_t)c->pos[s] * nk;
 }
 
 static int assemble(const gdr_model *model, const layout *L, int what, int lumped, int reuse,

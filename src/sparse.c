@@ -20,11 +20,12 @@
 #define GDR_SPARSE_CHUNK ((size_t)1 << 25)
 
 /* Arrays from this size up are placed on huge pages even below GDR_MEM_HUGE_MIN, by asking for
- * a block of that size. On the shared VM a 4 kB first-touch fault costs about 13 us (3.4 ms per
- * MB) and a 2 MB huge page about 0.15 ms, so a box40 stiffness pattern (3.1 MB of row indices)
- * or a zero-free mass (2.1 MB) is cheaper on huge pages even when half of the last one stays
- * unused. */
-#define GDR_SPARSE_HUGE_FROM ((size_t)512 << 10)
+ * a block of that size. On the shared VM a first touch costs about 3 ms per MB on 4 kB pages
+ * (11-13 us per fault) and 0.45 ms per MB on 2 MB pages (1.6 ms when the host has not backed
+ * the memory yet), whole pages counted: a box40 stiffness pattern (3.1 MB of row indices on
+ * two huge pages) or a zero-free mass (1.4 MB of values) is cheaper on huge pages, a 0.7 MB
+ * array is not clearly so. */
+#define GDR_SPARSE_HUGE_FROM ((size_t)1 << 20)
 
 static void *big_alloc(size_t bytes)
 {

@@ -70,7 +70,7 @@ int gdr_modal_solve(const gdr_model *model, const gdr_step *step, const gdr_solv
   /* Both matrices straight on the free equations, the mass first on the stiffness pattern and
    * then copied without its zeros (box40: 781,359 stored, 178,752 nonzero), so the stiffness
    * reuses the same arrays. Full-DOF K and M, their restriction and the full mass pattern took
-   * 28 MB more of fresh memory, and first touches are expensive (docs/modal.md). The mass pass
+   * 26 MB more of fresh memory, and first touches are expensive (docs/modal.md). The mass pass
    * also gives M r for the unit translations, which the participation factors need. */
   double t0 = gdr_wtime();
   GDR_CALL_GOTO(rc, done, gdr_dofmap_create(model, step, &map));

@@ -6,6 +6,7 @@
 #include <cblas.h>
 #include <math.h>
 #include <pthread.h>
+#include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -24,7 +25,7 @@
 #include "passage_corr.h"
 #include "passage_internal.h"
 
-#define PSG_TILE_ELEMS 256 /* element blocks per row tile (18 rows each) [-] */
+#define PSG_TILE_ELEMS 128 /* element blocks per row tile (18 rows each) [-] */
 #define PSG_TILE_STEPS 64  /* time steps per tile [-] */
 #define PSG_THREADS 2      /* envelope and correction-stress threads (the machine's 2 cores) [-] */
 #define PSG_SPAN_TOL 0.01  /* |L_beam / L_shell - 1| above this is warned about [-] */
@@ -535,12 +536,13 @@ static inline double row_value(const gdr_mstress *ms, const double *col, int l0,
   return l >= 0 ? col[l - l0] : 0.0;
 }
 
-/* Row tiles first, first + stride, ... of the envelope, each PSG_TILE_ELEMS element blocks (their
- * live rows). Tiles own disjoint rows of every output (envelopes, frames, element monitors), so
- * workers never write the same memory and the result does not depend on how tiles are shared
- * out. The envelopes of live rows are kept in w->emx .. (live-row order) and expanded after. */
+/* Row tiles of the envelope, each PSG_TILE_ELEMS element blocks (their live rows), taken in turn
+ * from *next until none is left. Tiles own disjoint rows of every output (envelopes, frames,
+ * element monitors), so workers never write the same memory and the result does not depend on
+ * which worker takes which tile. The envelopes of live rows are kept in w->emx .. (live-row
+ * order) and expanded after. */
 static int tile_rows(const psg_spec *sp, work *w, psg_result *r, const mon_map *mm,
-                     const int *frame_of, int first, int stride)
+                     const int *frame_of, atomic_int *next)
 {
   const gdr_mstress *ms = w->ms;
   int nlive = ms->nlive, nrow = ms->nrow, M = w->M, ncol = r->nmoncol, ne = ms->nelems;
@@ -558,7 +560,7 @@ static int tile_rows(const psg_spec *sp, work *w, psg_result *r, const mon_map *
     free(tile_start);
     return GDR_ERR_NOMEM; /* reported by tile_loop: workers do not touch the error chain */
   }
-  for (int k0 = first * PSG_TILE_ELEMS; k0 < ne; k0 += stride * PSG_TILE_ELEMS) {
+  for (int k0; (k0 = atomic_fetch_add(next, 1) * PSG_TILE_ELEMS) < ne;) {
     int k1 = ne - k0 < PSG_TILE_ELEMS ? ne : k0 + PSG_TILE_ELEMS;
     int l0 = ms->eoff[k0], rb = ms->eoff[k1] - l0;
     double *mx = w->emx + l0, *mn = w->emn + l0;
@@ -674,26 +676,29 @@ typedef struct tile_job {
   psg_result *r;
   const mon_map *mm;
   const int *frame_of;
-  int first, stride, rc;
+  atomic_int *next;
+  int rc;
 } tile_job;
 
 static void *tile_worker(void *arg)
 {
   tile_job *j = arg;
-  j->rc = tile_rows(j->sp, j->w, j->r, j->mm, j->frame_of, j->first, j->stride);
+  j->rc = tile_rows(j->sp, j->w, j->r, j->mm, j->frame_of, j->next);
   return NULL;
 }
 
-/* The envelope over PSG_THREADS workers (the calling thread is one of them); falls back to one
- * thread if a worker cannot be started. */
+/* The envelope over PSG_THREADS workers (the calling thread is one of them); a worker that
+ * cannot be started leaves its tiles to the others. */
 static int tile_loop(const psg_spec *sp, work *w, psg_result *r, const mon_map *mm,
                      const int *frame_of)
 {
   tile_job job[PSG_THREADS];
   pthread_t tid[PSG_THREADS];
   int started[PSG_THREADS] = {0};
+  atomic_int next;
+  atomic_init(&next, 0);
   for (int k = 0; k < PSG_THREADS; k++) {
-    job[k] = (tile_job){sp, w, r, mm, frame_of, k, PSG_THREADS, 0};
+    job[k] = (tile_job){sp, w, r, mm, frame_of, &next, 0};
   }
   for (int k = 1; k < PSG_THREADS; k++) {
     started[k] = pthread_create(&tid[k], NULL, tile_worker, &job[k]) == 0;
@@ -703,12 +708,9 @@ static int tile_loop(const psg_spec *sp, work *w, psg_result *r, const mon_map *
   for (int k = 1; k < PSG_THREADS; k++) {
     if (started[k]) {
       pthread_join(tid[k], NULL);
-    } else {
-      job[k].stride = PSG_THREADS; /* run its share here */
-      tile_worker(&job[k]);
-    }
-    if (job[k].rc < 0) {
-      rc = job[k].rc;
+      if (job[k].rc < 0) {
+        rc = job[k].rc;
+      }
     }
   }
   if (rc < 0) {

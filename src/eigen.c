@@ -19,6 +19,7 @@
 #include <time.h>
 
 #include "girder/error.h"
+#include "girder/memory.h"
 
 /* Auto shift: sigma = -GDR_EIGEN_TAU * sum(diag K) / sum(diag M). The ratio is a typical
  * single-DOF omega^2, close to the top of the discrete spectrum; the lowest eigenvalues of a
@@ -190,31 +191,6 @@ static void start_vector(double *r, int n)
  * matrix assembled on the stiffness pattern is about 3/4 zeros (no translation-rotation
  * coupling, no rotation coupling between nodes: box40 781,359 stored, 178,752 nonzero), and
  * the Lanczos loop multiplies by M several hundred times. [out] *out owned. */
-static int drop_zeros(const gdr_csc *a, gdr_csc **out)
-{
-  size_t nz = 0;
-  for (int j = 0; j < a->n; j++) {
-    for (int p = a->colptr[j]; p < a->colptr[j + 1]; p++) {
-      nz += a->val[p] != 0.0;
-    }
-  }
-  GDR_CALL(gdr_csc_create(a->n, nz, out));
-  gdr_csc *c = *out;
-  size_t k = 0;
-  for (int j = 0; j < a->n; j++) {
-    for (int p = a->colptr[j]; p < a->colptr[j + 1]; p++) {
-      if (a->val[p] != 0.0) {
-        c->rowidx[k] = a->rowidx[p];
-        c->val[k] = a->val[p];
-        k++;
-      }
-    }
-    c->colptr[j + 1] = (int)k;
-  }
-  c->symmetric_upper = 1;
-  return 0;
-}
-
 /* Factor K - sigma M for the shift policy of opts; returns the factor and the shift used. */
 static int shifted_factor(const gdr_csc *K, const gdr_csc *M, const gdr_eigen_opts *o,
                           gdr_csc **A, gdr_factor **F, double *sigma, int *tries)
@@ -290,10 +266,10 @@ static int arpack_run(const gdr_factor *F, const gdr_csc *Mz, int n, int nev, in
   int rc = 0;
   size_t nn = (size_t)n;
   a_int lworkl = (a_int)ncv * ((a_int)ncv + 8);
-  double *v = malloc(nn * (size_t)ncv * sizeof *v);
-  double *workd = malloc(3 * nn * sizeof *workd);
+  double *v = gdr_mem_alloc(nn * (size_t)ncv * sizeof *v); /* large: huge pages (memory.h) */
+  double *workd = gdr_mem_alloc(3 * nn * sizeof *workd);
   double *workl = malloc((size_t)lworkl * sizeof *workl);
-  double *resid = malloc(nn * sizeof *resid);
+  double *resid = gdr_mem_alloc(nn * sizeof *resid);
   double *d = malloc((size_t)ncv * sizeof *d);
   a_int *select = calloc((size_t)ncv, sizeof *select);
   GDR_CHECK_GOTO(rc, done, v && workd && workl && resid && d && select, GDR_ERR_NOMEM,
@@ -827,7 +803,8 @@ int gdr_eigen_solve(const gdr_csc *K, const gdr_csc *M, const gdr_eigen_opts *op
   int maxiter = o.maxiter > 0 ? o.maxiter : GDR_EIGEN_MAXITER;
 
   int rc = 0;
-  gdr_csc *A = NULL, *Mz = NULL;
+  gdr_csc *A = NULL, *Mcopy = NULL;
+  const gdr_csc *Mz = M; /* M without stored zeros: M itself when it has none */
   gdr_factor *F = NULL;
   gdr_eigen_result *res = NULL;
   double *kz = NULL, *mz = NULL;
@@ -837,7 +814,14 @@ int gdr_eigen_solve(const gdr_csc *K, const gdr_csc *M, const gdr_eigen_opts *op
   GDR_CALL_GOTO(rc, done, shifted_factor(K, M, &o, &A, &F, &sigma, &tries));
   double t_factor = now_s() - t0;
   gdr_csc_destroy(&A);
-  GDR_CALL_GOTO(rc, done, drop_zeros(M, &Mz));
+  int mzeros = 0;
+  for (size_t p = 0; p < gdr_csc_nnz(M) && !mzeros; p++) {
+    mzeros = M->val[p] == 0.0;
+  }
+  if (mzeros) {
+    GDR_CALL_GOTO(rc, done, gdr_csc_copy_nonzero(M, &Mcopy));
+    Mz = Mcopy;
+  }
 
   size_t nn = (size_t)n;
   kz = malloc(nn * sizeof *kz);
@@ -845,7 +829,7 @@ int gdr_eigen_solve(const gdr_csc *K, const gdr_csc *M, const gdr_eigen_opts *op
   res = calloc(1, sizeof *res);
   if (res) {
     res->lambda = malloc((size_t)nev * sizeof *res->lambda);
-    res->phi = malloc(nn * (size_t)nev * sizeof *res->phi);
+    res->phi = gdr_mem_alloc(nn * (size_t)nev * sizeof *res->phi);
     res->residual = malloc((size_t)nev * sizeof *res->residual);
   }
   GDR_CHECK_GOTO(rc, done, kz && mz && res && res->lambda && res->phi && res->residual,
@@ -902,7 +886,7 @@ int gdr_eigen_solve(const gdr_csc *K, const gdr_csc *M, const gdr_eigen_opts *op
 
 done:
   gdr_csc_destroy(&A);
-  gdr_csc_destroy(&Mz);
+  gdr_csc_destroy(&Mcopy);
   gdr_factor_destroy(&F);
   gdr_eigen_result_destroy(&res);
   free(kz);

@@ -424,8 +424,8 @@ int gdr_factor_create(const gdr_csc *a, const gdr_solver_opts *opts, gdr_factor 
   f->nnz_a = (size_t)a->colptr[a->n];
   f->min_eq = -1;
   f->w = calloc(1, sizeof *f->w);
-  f->ap = malloc(((size_t)a->n + 1) * sizeof *f->ap);
-  f->ai = malloc((f->nnz_a + 1) * sizeof *f->ai);
+  f->ap = gdr_mem_alloc(((size_t)a->n + 1) * sizeof *f->ap);
+  f->ai = gdr_mem_alloc((f->nnz_a + 1) * sizeof *f->ai); /* kept pattern: huge pages if large */
   f->adiag = malloc(((size_t)a->n + 1) * sizeof *f->adiag);
   if (!f->w || !f->ap || !f->ai || !f->adiag) {
     free(f->w);

@@ -268,17 +268,24 @@ static int station_of(const gdr_laneload *ll, double x, double tol)
   return best;
 }
 
+/* The modes' downward displacement under an axle at each lane station: the mean over the axle's
+ * wheels at y = lane centre -/+ track / 2 (one wheel on the centre line for track 0), each
+ * interpolated linearly along the loaded element edge it lies on. A planar vehicle puts half of
+ * an axle's force on each wheel, so the same mean shape gives the modal forces and the
+ * displacement the axle sees. */
 static int shell_basis_build(const gdr_model *m, const gdr_modal_result *modes, int M,
-                             const gdr_laneload *ll, double x0, shell_basis *sb)
+                             const gdr_laneload *ll, double x0, double track, shell_basis *sb)
 {
   int nl = ll->nlanes, n = ll->nst;
+  int nw = track > 0.0 ? 2 : 1;
+  const double dy[2] = {nw == 2 ? -0.5 * track : 0.0, 0.5 * track};
   size_t nd = 6 * (size_t)m->nnodes;
   sb->N = M;
   sb->nst = n;
   sb->x0 = x0;
   sb->xs = ll->xs;
   sb->tab = calloc((size_t)nl * n * M + 1, sizeof(double));
-  char *seen = calloc((size_t)nl * n + 1, 1);
+  char *seen = calloc((size_t)nl * n * nw + 1, 1);
   if (!sb->tab || !seen) {
     free(seen);
     return gdr_error_push(GDR_ERR_NOMEM, __func__, __FILE__, __LINE__, "*PASSAGE: out of memory");
@@ -293,29 +300,31 @@ static int shell_basis_build(const gdr_model *m, const gdr_modal_result *modes, 
         continue; /* not an edge across the span */
       }
       int i = station_of(ll, 0.5 * (pa[0] + pb[0]), 1e3 * tol);
-      for (int l = 0; l < nl && i >= 0; l++) {
-        double yc = ll->yc[l], t = (yc - pa[1]) / (pb[1] - pa[1]);
-        if (t < -1e-9 || t > 1.0 + 1e-9 || seen[(size_t)l * n + i]) {
+      for (int q = 0; q < nl * nw && i >= 0; q++) {
+        int l = q / nw;
+        double yw = ll->yc[l] + dy[q % nw], t = (yw - pa[1]) / (pb[1] - pa[1]);
+        char *sn = &seen[((size_t)l * n + i) * nw + q % nw];
+        if (t < -1e-9 || t > 1.0 + 1e-9 || *sn) {
           continue;
         }
-        seen[(size_t)l * n + i] = 1;
+        *sn = 1;
         double *row = sb->tab + ((size_t)l * n + i) * M;
         for (int j = 0; j < M; j++) {
           const double *ph = modes->phi + (size_t)j * nd;
-          row[j] = -((1.0 - t) * ph[6 * (size_t)na + 2] + t * ph[6 * (size_t)nb + 2]);
+          row[j] -= ((1.0 - t) * ph[6 * (size_t)na + 2] + t * ph[6 * (size_t)nb + 2]) / nw;
         }
       }
     }
   }
   int missing = 0;
-  for (size_t q = 0; q < (size_t)nl * n; q++) {
+  for (size_t q = 0; q < (size_t)nl * n * nw; q++) {
     missing += !seen[q];
   }
   free(seen);
   GDR_CHECK(missing == 0, GDR_ERR_ARG,
-            "*PASSAGE: COUPLING=SHELL: %d lane stations have no loaded element edge under the "
-            "lane centre",
-            missing);
+            "*PASSAGE: COUPLING=SHELL: %d wheel positions (lane stations x wheels, TRACK=%g m) "
+            "have no loaded element edge under them",
+            missing, track);
   return 0;
 }
 
@@ -797,7 +806,7 @@ static int passage_compute(const gdr_model *m, int step, const psg_spec *sp,
               "*PASSAGE: COUPLING=SHELL takes at most %d modes", GDR_BEAM_MAXMODES);
     shell_basis sb;
     memset(&sb, 0, sizeof sb);
-    int rc = shell_basis_build(m, modes, M, w->ll, xmin, &sb);
+    int rc = shell_basis_build(m, modes, M, w->ll, xmin, sp->track, &sb);
     int a = 0;
     for (int i = 0; i < sp->ntraffic && rc == 0; i++) {
       for (int k = 0; k < sp->veh[i].naxles && a < GDR_VBI_MAXCONTACT; k++, a++) {

@@ -305,6 +305,13 @@ int psg_parse(const gdr_deck *d, const gdr_model *m, int step, psg_spec *sp)
     return gdr_deck_error(d, c->file, c->line, c->keyword, "COUPLING=%s: expected BEAM or SHELL",
                           v);
   }
+  GDR_CALL(gdr_deck_param_double(d, c, "TRACK", PSG_TRACK_DEFAULT, &sp->track));
+  if (!(sp->track >= 0.0) || !(sp->track < sp->lane_width)) {
+    return gdr_deck_error(d, c->file, c->line, c->keyword,
+                          "TRACK=%g: the wheel track must be >= 0 and narrower than the lane "
+                          "(LANE WIDTH=%g)",
+                          sp->track, sp->lane_width);
+  }
   v = gdr_deck_param_value(c, "CORRECTION");
   sp->correction = 1;
   if (v && strcasecmp(v, "NONE") == 0) {

@@ -17,6 +17,9 @@
 
 enum psg_integration { PSG_EXACT = 0, PSG_NEWMARK = 1 };
 enum psg_coupling { PSG_COUPLE_BEAM = 0, PSG_COUPLE_SHELL = 1 };
+/* Default wheel track of COUPLING=SHELL: 2.0 m, the transverse wheel spacing of the tandem axles
+ * of EN 1991-2 Load Model 1 (4.3.2) and about the track of a European heavy goods vehicle. */
+#define PSG_TRACK_DEFAULT 2.0
 enum psg_monitor_kind { PSG_MON_ELEMENT = 0, PSG_MON_NODE = 1 };
 
 typedef struct psg_monitor {
@@ -45,6 +48,9 @@ typedef struct psg_spec {
   double lane_width;               /* [m] */
   int integration;                 /* enum psg_integration [-] */
   int coupling;                    /* enum psg_coupling: VBI on the beam or the shell modes [-] */
+  double track;                    /* COUPLING=SHELL: distance between the two wheels of an
+                                      axle, centred on the lane; 0 = one contact on the lane
+                                      centre line [m] */
   int correction;                  /* 1 = mode-acceleration static correction [-] */
   double corr_tol;                 /* correction fields: rows below tol x their peak left out [-] */
   double out_interval;             /* frame interval, 0 = no frames [s] */

@@ -354,6 +354,19 @@ int psg_write(const char *stepdir, const gdr_model *m, const psg_spec *sp, psg_r
   GDR_CALL(write_summary(stepdir, sp, r, &sx, daf_w, daf_s, daf_b));
   r->t_output = gdr_wtime() - t0;
   if (log) {
+    if (sp->coupling == PSG_COUPLE_SHELL) {
+      if (sp->track > 0.0) {
+        fprintf(log,
+                "  VBI on the first %d shell modes (COUPLING=SHELL), each axle on two wheels at "
+                "its lane centre -/+ %.4g m\n",
+                r->nmodes, 0.5 * sp->track);
+      } else {
+        fprintf(log,
+                "  VBI on the first %d shell modes (COUPLING=SHELL), each axle on its lane "
+                "centre line\n",
+                r->nmodes);
+      }
+    }
     fprintf(log,
             "  beam VBI: %s beam, L %.4g m, EI %.4g N m2, %.5g kg/m, f1 %.4g Hz; %d "
             "vehicle(s), dt %g s\n",

@@ -471,24 +471,45 @@ START_TEST(test_coupling)
   free(log);
   double sb = summary_value(out, 2, "sxx_max_pa"), ss = summary_value(out, 3, "sxx_max_pa");
   double wb = summary_value(out, 2, "w_mid_m"), ws = summary_value(out, 3, "w_mid_m");
-  double vmax[2] = {0, 0}, lane[2] = {0, 0};
-  for (int k = 0; k < 2; k++) {
+  double sc = summary_value(out, 4, "sxx_max_pa");
+  /* steps 2 beam, 3 shell with wheels at y = -/+ 1 m, 4 shell on the centre line, 5 as 3
+   * without the static correction: the VBI's deflection under the axle against the shell
+   * superposition at the wheels (interpolated between the slab nodes at y = 0 and -/+ 4/3 m as
+   * the coupling does: t = 0.75) */
+  double vmax[4] = {0, 0, 0, 0}, under[4] = {0, 0, 0, 0};
+  for (int k = 0; k < 4; k++) {
     char path[1200];
     tu_csv c;
     snprintf(path, sizeof path, "%s/step-%d/monitors.csv", out, k + 2);
     ck_assert_int_gt(tu_csv_read(path, &c), 0);
     for (int i = 0; i < c.nrows; i++) {
       vmax[k] = fmax(vmax[k], tu_csv_get(&c, i, "w_mid_beam_m"));
-      lane[k] = fmax(lane[k], -tu_csv_get(&c, i, "W_LANE_uz_m"));
+      double w0 = -tu_csv_get(&c, i, "W_LANE_uz_m"), w = w0;
+      if (k == 1 || k == 3) {
+        double wl = -tu_csv_get(&c, i, "W_LEFT_uz_m"), wr = -tu_csv_get(&c, i, "W_RIGHT_uz_m");
+        w = 0.5 * ((0.25 * w0 + 0.75 * wl) + (0.25 * w0 + 0.75 * wr));
+      }
+      under[k] = fmax(under[k], w);
     }
     tu_csv_free(&c);
   }
-  printf("coupling, slow centred: sxx max beam %.6g / shell %.6g Pa (%+.4f %%), w_mid %+.4f %%; "
-         "VBI w under the wheels beam %.6g, shell %.6g m, shell superposition %.6g m\n",
-         sb, ss, 100 * (ss / sb - 1), 100 * (ws / wb - 1), vmax[0], vmax[1], lane[1]);
+  printf("coupling, slow centred: sxx max beam %.6g / shell %.6g / shell, centre line %.6g Pa "
+         "(%+.4f %%), w_mid %+.4f %%; VBI w under the wheels: beam %.6g m; shell %.6g m against "
+         "the 15 modes at the wheels %.6g m (%+.3f %%) and with the correction %.6g m (%+.3f "
+         "%%); centre line %.6g m against %.6g m with the correction (%+.3f %%)\n",
+         sb, ss, sc, 100 * (ss / sb - 1), 100 * (ws / wb - 1), vmax[0], vmax[1], under[3],
+         100 * (vmax[1] / under[3] - 1), under[1], 100 * (vmax[1] / under[1] - 1), vmax[2],
+         under[2], 100 * (vmax[2] / under[2] - 1));
+  ck_assert_double_eq(vmax[1], vmax[3]); /* the correction does not enter the VBI */
   ck_assert_msg(tu_rel(ss, sb) < 1e-3, "sxx shell vs beam coupling %.4f %%", 100 * tu_rel(ss, sb));
+  ck_assert_msg(tu_rel(sc, sb) < 1e-3, "sxx shell (centre) vs beam %.4f %%", 100 * tu_rel(sc, sb));
   ck_assert_msg(tu_rel(ws, wb) < 1e-3, "w_mid shell vs beam coupling %.4f %%", 100 * tu_rel(ws, wb));
-  ck_assert_msg(tu_rel(vmax[1], lane[1]) < 0.01, "shell VBI w %.6g vs shell %.6g", vmax[1], lane[1]);
+  ck_assert_msg(tu_rel(vmax[1], under[3]) < 0.005, "shell VBI w %.6g vs its modes %.6g",
+                vmax[1], under[3]);
+  ck_assert_msg(tu_rel(vmax[2], under[2]) < 0.01, "shell VBI w %.6g vs shell %.6g (centre)",
+                vmax[2], under[2]);
+  /* the wheels off the centre line see a smaller deflection than the lane centre over the web */
+  ck_assert_double_lt(vmax[1], vmax[2]);
 }
 END_TEST
 

@@ -547,6 +547,7 @@ static const struct {
     {"passage-err-vehicle.inp", "unknown vehicle"},
     {"passage-err-monitor.inp", "no such element"},
     {"passage-err-outside.inp", "inside a *PASSAGE step"},
+    {"passage-err-track.inp", "TRACK=3.5"},
 };
 
 START_TEST(test_errors)

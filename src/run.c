@@ -106,6 +106,15 @@ static int run_frequency(const gdr_model *model, int k, const char *stepdir,
     fprintf(o, "  equations %d, nnz(K) %zu, nnz(L) %.0f, ordering %s, shift %.6g rad2/s2\n",
             r->neq, r->nnz_k, st->factor.nnz_l,
             st->factor.ordering_used ? st->factor.ordering_used : "?", st->sigma);
+    double worst = 0.0;
+    for (int m = 0; m < r->nmodes; m++) {
+      worst = fmax(worst, r->mode[m].residual);
+    }
+    fprintf(o,
+            "  factor flops %.3g Gflop; one solve %.2f ms (mean); largest relative residual "
+            "%.2g\n",
+            1e-9 * st->factor.flops, st->n_solve > 0 ? 1e3 * st->t_solve / (double)st->n_solve : 0.0,
+            worst);
     fprintf(o,
             "  time [s]: assembly %.3f, factor %.3f, Lanczos %.3f (%d operator applications, "
             "solves %.3f), output %.3f\n",

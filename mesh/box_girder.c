@@ -283,7 +283,28 @@ int gdr_box_params_set(gdr_box_params *p, const char *name, const char *value, c
                      "NAROUND: expected an integer in 4 ... %d, got '%s'", BOX_MAX_NAROUND, value);
     }
     p->naround = v;
+    p->naround_given = 1; /* checked against N CANTILEVER, N BAY, N WEB once all are known */
     return 0;
+  }
+  struct split_param {
+    const char *name;
+    int *dst;
+  } splits[] = {
+      {"N CANTILEVER", &p->n_cantilever},
+      {"N BAY", &p->n_bay},
+      {"N WEB", &p->n_web},
+  };
+  for (size_t i = 0; i < sizeof splits / sizeof splits[0]; i++) {
+    if (strcmp(key, splits[i].name) == 0) {
+      int v = 0;
+      if (parse_integer(value, &v) != 0 || v < 1 || v > BOX_MAX_NAROUND) {
+        return set_msg(errbuf, errlen, GDR_ERR_PARSE,
+                       "%s: expected an integer in 1 ... %d, got '%s'", key, BOX_MAX_NAROUND,
+                       value);
+      }
+      *splits[i].dst = v;
+      return 0;
+    }
   }
   if (strcmp(key, "DIAPHRAGMS") == 0) {
     if (word_eq(value, "YES")) {
@@ -353,6 +374,7 @@ typedef struct box_geom {
   int c;     /* elements per cantilever (0 = no cantilevers) */
   int k;     /* elements per bay (top and bottom) */
   int w;     /* elements per web */
+  int N;     /* elements around the section, 2c + 2(n-1)k + n w */
   int nt;    /* points on the top line */
   int nb;    /* points on the bottom line */
   int nsec;  /* points per station */
@@ -493,6 +515,64 @@ static int split_feasible(int N, int n, int has_cant)
   return 0;
 }
 
+/* c, k, w from N CANTILEVER, N BAY, N WEB (some of them non-zero). A partial split is an error
+ * rather than a mix of given and length-weighted counts: a refinement study that scales the
+ * counts it gave would otherwise get a different split of the rest at every level. */
+static int given_split(const gdr_box_params *p, int has_cant, box_geom *g, char *errbuf,
+                       size_t errlen)
+{
+  const int n = p->nwebs;
+  if (p->n_cantilever < 0 || p->n_bay < 0 || p->n_web < 0 || p->n_cantilever > BOX_MAX_NAROUND ||
+      p->n_bay > BOX_MAX_NAROUND || p->n_web > BOX_MAX_NAROUND) {
+    return set_msg(errbuf, errlen, GDR_ERR_ARG,
+                   "N CANTILEVER=%d, N BAY=%d, N WEB=%d: each must be in 1 ... %d", p->n_cantilever,
+                   p->n_bay, p->n_web, BOX_MAX_NAROUND);
+  }
+  if (p->n_bay == 0 || p->n_web == 0) {
+    const char *missing = p->n_bay == 0 && p->n_web == 0 ? "N BAY and N WEB"
+                          : p->n_bay == 0                ? "N BAY"
+                                                         : "N WEB";
+    return set_msg(errbuf, errlen, GDR_ERR_ARG,
+                   "%s missing: N BAY and N WEB give the split around the section together "
+                   "(with N CANTILEVER when CANTILEVER > 0), or are both left out",
+                   missing);
+  }
+  if (has_cant && p->n_cantilever == 0) {
+    return set_msg(errbuf, errlen, GDR_ERR_ARG,
+                   "N CANTILEVER missing: with N BAY and N WEB, CANTILEVER=%g needs the elements "
+                   "across each cantilever too",
+                   p->cantilever);
+  }
+  if (!has_cant && p->n_cantilever != 0) {
+    return set_msg(
+        errbuf, errlen, GDR_ERR_ARG,
+        "N CANTILEVER=%d: there are no cantilevers to split (CANTILEVER=0); leave it out",
+        p->n_cantilever);
+  }
+  /* in double: each count is at most BOX_MAX_NAROUND but their sum need not fit */
+  double N = 2.0 * p->n_cantilever + 2.0 * (n - 1) * p->n_bay + (double)n * p->n_web;
+  if (N > BOX_MAX_NAROUND) {
+    return set_msg(errbuf, errlen, GDR_ERR_ARG,
+                   "N CANTILEVER=%d, N BAY=%d, N WEB=%d: 2c + 2(WEBS-1)k + WEBS w = %.0f elements "
+                   "around the section, more than %d",
+                   p->n_cantilever, p->n_bay, p->n_web, N, BOX_MAX_NAROUND);
+  }
+  if (p->naround_given && p->naround != (int)N) {
+    return set_msg(
+        errbuf, errlen, GDR_ERR_ARG,
+        "NAROUND=%d disagrees with N CANTILEVER=%d, N BAY=%d, N WEB=%d, which give "
+        "NAROUND = 2 x %d + 2 x %d x %d + %d x %d = %d (WEBS=%d); give NAROUND=%d or leave "
+        "it out",
+        p->naround, p->n_cantilever, p->n_bay, p->n_web, p->n_cantilever, n - 1, p->n_bay, n,
+        p->n_web, (int)N, n, (int)N);
+  }
+  g->c = p->n_cantilever;
+  g->k = p->n_bay;
+  g->w = p->n_web;
+  g->N = (int)N;
+  return 0;
+}
+
 /* Validates p and fills g. Message into errbuf; returns 0 or GDR_ERR_ARG. */
 static int build_geom(const gdr_box_params *p, box_geom *g, char *errbuf, size_t errlen)
 {
@@ -589,8 +669,13 @@ static int build_geom(const gdr_box_params *p, box_geom *g, char *errbuf, size_t
     Lw[i] = sqrt(dy * dy + h * h);
   }
   int has_cant = p->cantilever > 0.0;
-  if (split_around(p->naround, n, p->cantilever, g->bt / (n - 1), g->bb / (n - 1), Lw, &g->c, &g->k,
-                   &g->w) != 0) {
+  if (p->n_cantilever != 0 || p->n_bay != 0 || p->n_web != 0) {
+    int rc = given_split(p, has_cant, g, errbuf, errlen);
+    if (rc != 0) {
+      return rc;
+    }
+  } else if (split_around(p->naround, n, p->cantilever, g->bt / (n - 1), g->bb / (n - 1), Lw, &g->c,
+                          &g->k, &g->w) != 0) {
     int suggest = -1;
     for (int d = 1; d < 4 * n + 8 && suggest < 0; d++) {
       if (split_feasible(p->naround + d, n, has_cant)) {
@@ -603,6 +688,8 @@ static int build_geom(const gdr_box_params *p, box_geom *g, char *errbuf, size_t
                    "NAROUND=%d: cannot be split as %s2(WEBS-1)k + WEBS w with %sk, w >= 1 "
                    "(WEBS=%d); try NAROUND=%d",
                    p->naround, has_cant ? "2c + " : "", has_cant ? "c, " : "", n, suggest);
+  } else {
+    g->N = p->naround;
   }
   g->nt = 2 * g->c + (n - 1) * g->k + 1;
   g->nb = (n - 1) * g->k + 1;
@@ -610,10 +697,9 @@ static int build_geom(const gdr_box_params *p, box_geom *g, char *errbuf, size_t
 
   /* size limits: every count, and 6 DOF per node, must fit an int */
   double nnodes = (double)(p->nx + 1) * g->nsec + 2.0 * (n - 1) * (g->k - 1) * (g->w - 1);
-  double nelems = (double)p->nx * p->naround + 2.0 * (n - 1) * g->k * g->w;
+  double nelems = (double)p->nx * g->N + 2.0 * (n - 1) * g->k * g->w;
   if (nnodes * GDR_NDOF > (double)INT_MAX / 2 || nelems > (double)INT_MAX / 2) {
-    return set_msg(errbuf, errlen, GDR_ERR_ARG, "NX=%d × NAROUND=%d: mesh too large", p->nx,
-                   p->naround);
+    return set_msg(errbuf, errlen, GDR_ERR_ARG, "NX=%d × NAROUND=%d: mesh too large", p->nx, g->N);
   }
 
   /* lane lines: nearest top-line point to y = -e, ties toward the centre; LANE_2 mirrors it */
@@ -648,11 +734,13 @@ static void fill_layout(const gdr_box_params *p, const box_geom *g, gdr_box_layo
   lay->n_cantilever = g->c;
   lay->n_bay = g->k;
   lay->n_web = g->w;
+  lay->naround = g->N;
+  lay->split_given = p->n_cantilever != 0 || p->n_bay != 0 || p->n_web != 0;
   lay->n_top_points = g->nt;
   lay->n_section = g->nsec;
   lay->nelems_diaphragm = ndia * 2 * (g->n - 1) * g->k * g->w;
   lay->nnodes = (p->nx + 1) * g->nsec + ndia * 2 * (g->n - 1) * (g->k - 1) * (g->w - 1);
-  lay->nelems = p->nx * p->naround + lay->nelems_diaphragm;
+  lay->nelems = p->nx * g->N + lay->nelems_diaphragm;
   lay->ndof = GDR_NDOF * lay->nnodes;
   lay->h = g->h;
   lay->top_box_width = g->bt;
@@ -838,7 +926,7 @@ int gdr_box_girder_generate(const gdr_box_params *p, gdr_model *model)
       e += walls[iw].nseg * nx;
     }
   }
-  int dia_first = ne0 + nx * p->naround;
+  int dia_first = ne0 + nx * g.N;
 
   /* element sets: CANTILEVER_L, TOP_SLAB, CANTILEVER_R, WEB_i, BOTTOM_FLANGE, DIAPHRAGMS, ALL */
   eset_def_t eset_def[BOX_MAX_SETS];

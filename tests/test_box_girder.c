@@ -1,7 +1,8 @@
 /* test_box_girder.c — the parametric box girder mesh: counts of the reference bridge, a
  * connected mesh with shared junction nodes, part areas, normals and node order, sets and
  * sections, mass per length against section_props, diaphragms, appending to a model, the
- * bearing conditions (no rigid-body motion), deck parameters and every error path. */
+ * bearing conditions (no rigid-body motion), deck parameters, the split around the section
+ * given by N CANTILEVER / N BAY / N WEB (nested meshes when it is scaled) and every error path. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -9,6 +10,7 @@
 #include "girder/box_girder.h"
 #include "girder/deck.h"
 #include "girder/error.h"
+#include "girder/input.h"
 #include "girder/model.h"
 #include "girder/section_props.h"
 #include "testutil.h"
@@ -870,6 +872,235 @@ START_TEST(test_reference_deck)
 }
 END_TEST
 
+/* Elements of each part set for a mesh NX long with c, k, w around the section (three webs). */
+static void check_part_sizes(const gdr_model *m, int nx, int c, int k, int w)
+{
+  ck_assert_int_eq(elset(m, "CANTILEVER_L")->n, c * nx);
+  ck_assert_int_eq(elset(m, "CANTILEVER_R")->n, c * nx);
+  ck_assert_int_eq(elset(m, "TOP_SLAB")->n, 2 * k * nx);
+  ck_assert_int_eq(elset(m, "BOTTOM_FLANGE")->n, 2 * k * nx);
+  ck_assert_int_eq(elset(m, "WEB_1")->n, w * nx);
+  ck_assert_int_eq(elset(m, "WEB_2")->n, w * nx);
+  ck_assert_int_eq(elset(m, "WEB_3")->n, w * nx);
+  ck_assert_int_eq(elset(m, "ALL")->n, (2 * c + 4 * k + 3 * w) * nx);
+}
+
+START_TEST(test_given_split)
+{
+  char err[256];
+  /* without N CANTILEVER / N BAY / N WEB box40 keeps the length-weighted 3, 3, 2 */
+  gdr_box_params p = gdr_box_params_default();
+  gdr_box_layout l;
+  ck_assert_int_eq(gdr_box_girder_layout(&p, &l), 0);
+  ck_assert_int_eq(l.split_given, 0);
+  ck_assert_int_eq(l.naround, 24);
+  gdr_model *m = make(&p);
+  check_part_sizes(m, 200, 3, 3, 2);
+  gdr_model_destroy(&m);
+
+  /* NAROUND=48 alone splits by length into 4, 7, 4: not box40 doubled */
+  p.naround = 48;
+  ck_assert_int_eq(gdr_box_girder_layout(&p, &l), 0);
+  ck_assert(l.n_cantilever != 6 || l.n_bay != 6 || l.n_web != 4);
+
+  /* the split given, NAROUND left out: it follows, 2 x 4 + 4 x 6 + 3 x 4 = 44 */
+  p = gdr_box_params_default();
+  const char *split[][2] = {{"NX", "40"}, {"N_CANTILEVER", "4"}, {"n bay", "6"}, {"N WEB", "4"}};
+  for (size_t i = 0; i < sizeof split / sizeof split[0]; i++) {
+    ck_assert_int_eq(gdr_box_params_set(&p, split[i][0], split[i][1], err, sizeof err), 0);
+  }
+  ck_assert(p.n_cantilever == 4 && p.n_bay == 6 && p.n_web == 4 && !p.naround_given);
+  ck_assert_int_eq(gdr_box_params_check(&p, err, sizeof err), 0);
+  ck_assert_int_eq(gdr_box_girder_layout(&p, &l), 0);
+  ck_assert(l.split_given && l.n_cantilever == 4 && l.n_bay == 6 && l.n_web == 4);
+  ck_assert_int_eq(l.naround, 44);
+  ck_assert_int_eq(l.nelems, 40 * 44);
+  ck_assert_int_eq(l.n_section, (2 * 4 + 2 * 6 + 1) + (2 * 6 + 1) + 3 * 3);
+  m = make(&p);
+  check_part_sizes(m, 40, 4, 6, 4);
+  ck_assert_int_eq(m->nelems, 40 * 44);
+  gdr_model_destroy(&m);
+
+  /* an agreeing NAROUND is accepted, before or after the split */
+  gdr_box_params q = gdr_box_params_default();
+  ck_assert_int_eq(gdr_box_params_set(&q, "NAROUND", "44", err, sizeof err), 0);
+  for (size_t i = 0; i < sizeof split / sizeof split[0]; i++) {
+    ck_assert_int_eq(gdr_box_params_set(&q, split[i][0], split[i][1], err, sizeof err), 0);
+  }
+  ck_assert_int_eq(gdr_box_params_check(&q, err, sizeof err), 0);
+  ck_assert_int_eq(gdr_box_params_set(&q, "NAROUND", "46", err, sizeof err), 0);
+  ck_assert_int_eq(gdr_box_params_check(&q, err, sizeof err), GDR_ERR_ARG);
+  ck_assert_msg(strstr(err, "NAROUND=46") && strstr(err, "= 44"), "%s", err);
+
+  /* no cantilevers: N BAY and N WEB alone, N CANTILEVER an error */
+  q = gdr_box_params_default();
+  q.cantilever = 0.0;
+  q.n_bay = 2;
+  q.n_web = 3;
+  ck_assert_int_eq(gdr_box_girder_layout(&q, &l), 0);
+  ck_assert(l.n_cantilever == 0 && l.naround == 4 * 2 + 3 * 3);
+  q.n_cantilever = 1;
+  ck_assert_int_eq(gdr_box_params_check(&q, err, sizeof err), GDR_ERR_ARG);
+  ck_assert_msg(strstr(err, "N CANTILEVER=1") && strstr(err, "CANTILEVER=0"), "%s", err);
+
+  /* incomplete or oversized splits */
+  q = gdr_box_params_default();
+  q.n_cantilever = 3;
+  ck_assert_int_eq(gdr_box_params_check(&q, err, sizeof err), GDR_ERR_ARG);
+  ck_assert_msg(strstr(err, "N BAY and N WEB missing"), "%s", err);
+  q.n_bay = 3;
+  ck_assert_int_eq(gdr_box_params_check(&q, err, sizeof err), GDR_ERR_ARG);
+  ck_assert_msg(strstr(err, "N WEB missing"), "%s", err);
+  q.n_cantilever = 0;
+  q.n_web = 2;
+  ck_assert_int_eq(gdr_box_params_check(&q, err, sizeof err), GDR_ERR_ARG);
+  ck_assert_msg(strstr(err, "N CANTILEVER missing"), "%s", err);
+  q.n_cantilever = 1000;
+  q.n_bay = 1000;
+  ck_assert_int_eq(gdr_box_params_check(&q, err, sizeof err), GDR_ERR_ARG);
+  ck_assert_msg(strstr(err, "more than 4096"), "%s", err);
+  q.n_web = -1;
+  ck_assert_int_eq(gdr_box_params_check(&q, err, sizeof err), GDR_ERR_ARG);
+  const char *bad[][2] = {{"N BAY", "0"}, {"N WEB", "2.5"}, {"N CANTILEVER", "4097"}};
+  for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+    gdr_box_params r = gdr_box_params_default(), r0 = r;
+    ck_assert_int_eq(gdr_box_params_set(&r, bad[i][0], bad[i][1], err, sizeof err), GDR_ERR_PARSE);
+    ck_assert_msg(strstr(err, bad[i][0]) && strstr(err, "1 ... 4096"), "%s", err);
+    ck_assert(memcmp(&r, &r0, sizeof r) == 0);
+  }
+}
+END_TEST
+
+/* Index of the node of m at x (coordinates compared exactly), -1 if none. */
+static int node_at(const gdr_model *m, const double *x)
+{
+  for (int i = 0; i < m->nnodes; i++) {
+    const double *y = m->nodes[i].x;
+    if (y[0] == x[0] && y[1] == x[1] && y[2] == x[2]) {
+      return i;
+    }
+  }
+  return -1;
+}
+
+START_TEST(test_given_split_nests)
+{
+  /* box40's split doubled with NX: every coarse node is a node of the fine mesh, bit for bit,
+   * which the length-weighted NAROUND=48 does not give (tools/refine.py relies on this) */
+  gdr_box_params a = gdr_box_params_default(), b = a, c = a;
+  a.nx = 20;
+  a.n_cantilever = 3;
+  a.n_bay = 3;
+  a.n_web = 2;
+  b.nx = 40;
+  b.n_cantilever = 6;
+  b.n_bay = 6;
+  b.n_web = 4;
+  c.nx = 40;
+  c.naround = 48;
+  gdr_model *ma = make(&a), *mb = make(&b), *mc = make(&c);
+  ck_assert_int_eq(mb->nelems, 4 * ma->nelems);
+  ck_assert_int_eq(mc->nelems, mb->nelems);
+  int found_b = 0, found_c = 0;
+  for (int i = 0; i < ma->nnodes; i++) {
+    found_b += node_at(mb, ma->nodes[i].x) >= 0;
+    found_c += node_at(mc, ma->nodes[i].x) >= 0;
+  }
+  ck_assert_int_eq(found_b, ma->nnodes);
+  ck_assert_int_lt(found_c, ma->nnodes);
+  printf("box40 NX=20 in NX=40: %d of %d coarse nodes shared with N CANTILEVER, N BAY, N WEB x 2, "
+         "%d with NAROUND=48\n",
+         found_b, ma->nnodes, found_c);
+  gdr_model_destroy(&ma);
+  gdr_model_destroy(&mb);
+  gdr_model_destroy(&mc);
+}
+END_TEST
+
+/* input/box40.inp's *BOX GIRDER card line with extra text instead of ", NAROUND=24". */
+static char *box40_variant(const char *naround_repl, int *card_line)
+{
+  FILE *f = fopen("input/box40.inp", "r");
+  ck_assert_ptr_nonnull(f);
+  size_t cap = 1 << 16, n = 0;
+  char *text = malloc(cap), line[4096];
+  ck_assert_ptr_nonnull(text);
+  int ln = 0;
+  *card_line = 0;
+  text[0] = '\0';
+  while (fgets(line, sizeof line, f)) {
+    ln++;
+    char buf[4096 + 256];
+    const char *at = strncmp(line, "*BOX GIRDER", 11) == 0 ? strstr(line, ", NAROUND=24") : NULL;
+    if (at) {
+      *card_line = ln;
+      snprintf(buf, sizeof buf, "%.*s%s%s", (int)(at - line), line, naround_repl,
+               at + strlen(", NAROUND=24"));
+    } else {
+      snprintf(buf, sizeof buf, "%s", line);
+    }
+    size_t k = strlen(buf);
+    ck_assert(n + k + 1 < cap);
+    memcpy(text + n, buf, k + 1);
+    n += k;
+  }
+  fclose(f);
+  ck_assert_int_gt(*card_line, 0);
+  return text;
+}
+
+START_TEST(test_given_split_deck)
+{
+  const char *dir = tu_scratch_dir("box-split");
+  char path[512];
+  int line = 0;
+  gdr_input *in = NULL;
+
+  /* the whole box40 card plus the split: 18 parameters on one card */
+  char *text = box40_variant(", NAROUND=24, N CANTILEVER=3, N BAY=3, N WEB=2", &line);
+  snprintf(path, sizeof path, "%s/box-split.inp", dir);
+  ck_assert_int_eq(tu_write_file(path, text), 0);
+  free(text);
+  gdr_error_clear();
+  int rc = gdr_input_read(path, &in);
+  ck_assert_msg(rc == 0, "%s", gdr_error_last());
+  ck_assert_int_eq(in->model->nelems, 4800);
+  ck_assert_int_eq(in->model->nnodes, 4623);
+  check_part_sizes(in->model, 200, 3, 3, 2);
+  gdr_input_destroy(&in);
+
+  static const struct {
+    const char *repl, *name, *what[2];
+  } bad[] = {
+      {", NAROUND=30, N CANTILEVER=3, N BAY=3, N WEB=2",
+       "box-err-naround.inp",
+       {"NAROUND=30", "= 24"}},
+      {", N CANTILEVER=3, N BAY=3", "box-err-nweb.inp", {"N WEB missing", "N BAY and N WEB"}},
+      {", N BAY=3, N WEB=2", "box-err-ncant.inp", {"N CANTILEVER missing", "CANTILEVER=2"}},
+      {", N CANTILEVER=3, N BAY=0, N WEB=2", "box-err-nbay.inp", {"N BAY", "1 ... 4096"}},
+  };
+  for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+    char want[600];
+    text = box40_variant(bad[i].repl, &line);
+    snprintf(path, sizeof path, "%s/%s", dir, bad[i].name);
+    ck_assert_int_eq(tu_write_file(path, text), 0);
+    free(text);
+    gdr_error_clear();
+    rc = gdr_input_read(path, &in);
+    const char *msg = gdr_error_last();
+    ck_assert_msg(rc == GDR_ERR_PARSE, "%s: rc %d (%s)", bad[i].name, rc, msg);
+    ck_assert_ptr_null(in);
+    snprintf(want, sizeof want, "%s:%d: *BOX GIRDER:", path, line);
+    ck_assert_msg(strstr(msg, want) != NULL, "%s: '%s' lacks '%s'", bad[i].name, msg, want);
+    for (int k = 0; k < 2; k++) {
+      ck_assert_msg(strstr(msg, bad[i].what[k]) != NULL, "%s: '%s' lacks '%s'", bad[i].name, msg,
+                    bad[i].what[k]);
+    }
+  }
+  gdr_error_clear();
+}
+END_TEST
+
 int main(void)
 {
   Suite *s = suite_create("box_girder");
@@ -888,6 +1119,9 @@ int main(void)
   tcase_add_test(tc, test_params_set);
   tcase_add_test(tc, test_params_check);
   tcase_add_test(tc, test_reference_deck);
+  tcase_add_test(tc, test_given_split);
+  tcase_add_test(tc, test_given_split_nests);
+  tcase_add_test(tc, test_given_split_deck);
   suite_add_tcase(s, tc);
   Suite *all[] = {s, NULL};
   return tu_run_suites(all);

@@ -17,9 +17,12 @@
  * Mesh
  *   NX elements along the span (even, so that a node section lies at L/2). Around the section
  *   NAROUND = 2 c + 2 (n-1) k + n w elements: c across each cantilever, k across each bay of
- *   the top slab and of the bottom flange between adjacent webs, w down each web. The split
- *   follows the wall lengths as closely as possible (length-weighted least squares of
- *   log(element size / mean size)), with at least 1 each. A bay has the same count at the top
+ *   the top slab and of the bottom flange between adjacent webs, w down each web. N CANTILEVER,
+ *   N BAY and N WEB give c, k, w directly (and NAROUND follows from them); without them the
+ *   split of NAROUND follows the wall lengths as closely as possible (length-weighted least
+ *   squares of log(element size / mean size)), with at least 1 each. That split need not
+ *   scale with NAROUND (24 / 48 / 96 give c, k, w = 3,3,2 / 4,7,4 / 7,13,10), so meshes meant
+ *   to nest, as in a refinement study, give the split itself. A bay has the same count at the top
  *   and at the bottom and all webs have the same count, so that every cell's end diaphragm is
  *   a conforming structured k × w mesh; the mesh of the walls is the same with and without
  *   diaphragms. Webs and slabs share their junction nodes (one connected mesh).
@@ -55,7 +58,7 @@
  * Deck keyword  *BOX GIRDER, <NAME>=<value>, ...   (no data lines)
  *   Parameter names are case-insensitive; '_' and ' ' are interchangeable (T_TOP = T TOP).
  *   Every parameter is optional; the defaults are the reference bridge (input/box40.inp).
- *   The deck tokenizer allows at most GDR_DECK_MAXPARAM (16) parameters on one card.
+ *   The deck tokenizer allows at most GDR_DECK_MAXPARAM (32) parameters on one card.
  *   name            value                                     default
  *   SPAN            span L [m], > 0                           40.0
  *   WIDTH           overall top slab width [m], > 0           12.0
@@ -72,8 +75,19 @@
  *   DIAPHRAGMS      end diaphragm thickness [m], 0 = none;    0
  *                   YES = as thick as the webs, NO = none
  *   NX              elements along the span, even, 2 … 1e5    200
- *   NAROUND         elements around the section (see Mesh),   24
- *                   4 … 4096
+ *   NAROUND         elements around the section (see Mesh),   24 (2c + 2(WEBS-1)k + WEBS w
+ *                   4 … 4096; with N BAY and N WEB it follows    with N BAY and N WEB)
+ *                   from them and may be left out (a value
+ *                   that disagrees is an error)
+ *   N CANTILEVER    c, elements across each cantilever,       from NAROUND
+ *                   1 … 4096; required with N BAY and N WEB
+ *                   when CANTILEVER > 0, an error when
+ *                   CANTILEVER = 0 (there is nothing to split)
+ *   N BAY           k, elements across each bay of the top    from NAROUND
+ *                   slab and of the bottom flange, 1 … 4096;
+ *                   only together with N WEB
+ *   N WEB           w, elements down each web, 1 … 4096;      from NAROUND
+ *                   only together with N BAY
  *   TYPE            S4R or S4                                 S4R
  *   BEARINGS        WEBS (under every web) or OUTER           WEBS
  *   LANE OFFSET     lane centre lines at y = ±value [m], >= 0 1.5
@@ -134,7 +148,12 @@ typedef struct gdr_box_params {
   int diaphragms;      /* 1 = end diaphragms in every cell at x = 0 and x = L [-] */
   double t_diaphragm;  /* end diaphragm thickness, 0 = same as t_web [m] */
   int nx;              /* elements along the span, even [-] */
-  int naround;         /* elements around the cross-section [-] */
+  int naround;         /* elements around the cross-section; with n_bay and n_web it follows
+                        * from the split and is only checked, when naround_given [-] */
+  int naround_given;   /* 1 when NAROUND was on the card (gdr_box_params_set) [-] */
+  int n_cantilever;    /* c, elements across each cantilever; 0 = from naround [-] */
+  int n_bay;           /* k, elements across each top / bottom bay; 0 = from naround [-] */
+  int n_web;           /* w, elements down each web; 0 = from naround [-] */
   int elem_type;       /* enum gdr_elem_type (S4R / S4) [-] */
   int bearings;        /* enum gdr_box_bearings [-] */
   double lane_offset;  /* lane centre lines at y = -/+ lane_offset [m] */
@@ -150,6 +169,8 @@ typedef struct gdr_box_layout {
   int n_cantilever;     /* elements across each cantilever (0 without cantilevers) [-] */
   int n_bay;            /* elements across each top / bottom bay between adjacent webs [-] */
   int n_web;            /* elements down each web [-] */
+  int naround;          /* elements around the section, 2 c + 2 (n-1) k + n w [-] */
+  int split_given;      /* 1 when c, k, w came from N CANTILEVER, N BAY, N WEB [-] */
   int n_top_points;     /* nodes on the top slab line of one section [-] */
   int n_section;        /* nodes per cross-section station [-] */
   int nnodes;           /* nodes generated (walls and diaphragms) [-] */
@@ -175,7 +196,8 @@ int gdr_box_params_set(gdr_box_params *p, const char *name, const char *value, c
                        size_t errlen);
 
 /* Checks that need several parameters together (the cantilevers fit in the width, the
- * depth exceeds the slab half thicknesses, NAROUND can be split, sizes fit an int).
+ * depth exceeds the slab half thicknesses, NAROUND can be split, N CANTILEVER / N BAY / N WEB
+ * come as a complete split that agrees with a given NAROUND, sizes fit an int).
  * [out] errbuf (may be NULL) gets the message. Returns 0 or GDR_ERR_ARG; no error chain. */
 int gdr_box_params_check(const gdr_box_params *p, char *errbuf, size_t errlen);
 

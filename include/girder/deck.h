@@ -10,7 +10,9 @@
 
 #include <stddef.h>
 
-#define GDR_DECK_MAXPARAM 16
+/* Parameters per keyword line: 32 holds every *BOX GIRDER parameter on one card (input/box40.inp
+ * names 15, 18 with the split around the section given by N CANTILEVER, N BAY, N WEB). */
+#define GDR_DECK_MAXPARAM 32
 
 typedef struct gdr_deck_param {
   char *name;  /* upper-cased, trimmed; owned by the deck */

@@ -231,6 +231,23 @@ static void print_model(const gdr_model *m, FILE *o)
   }
 }
 
+/* The split around the section, so that a study that scales the mesh (tools/refine.py) can
+ * start from the counts the length-weighted split chose when the deck does not give them. */
+static void print_box_mesh(const gdr_box_params *p, const gdr_box_layout *l, FILE *o)
+{
+  fprintf(o, "box girder mesh: NX %d x NAROUND %d = ", p->nx, l->naround);
+  if (l->n_cantilever > 0) {
+    fprintf(o, "2 x %d (cantilevers) + ", l->n_cantilever);
+  }
+  fprintf(o, "%d x %d (bays) + %d x %d (webs), %s\n", 2 * (l->nwebs - 1), l->n_bay, l->nwebs,
+          l->n_web,
+          l->split_given ? "given by N CANTILEVER, N BAY, N WEB" : "split by wall length");
+  if (l->nelems_diaphragm > 0) {
+    fprintf(o, "  end diaphragms: 2 ends x %d cells x %d x %d elements\n", l->nwebs - 1, l->n_bay,
+            l->n_web);
+  }
+}
+
 static void print_section(const gdr_box_params *p, const gdr_section_props *sp,
                           const gdr_info_beam *b, FILE *o)
 {
@@ -288,8 +305,10 @@ int gdr_info_run(const char *deck_path, const char *outdir, FILE *log)
     }
     goto done;
   }
+  gdr_box_layout lay;
   gdr_section_props sp;
   gdr_info_beam b;
+  GDR_CALL_GOTO(rc, done, gdr_box_girder_layout(&p, &lay));
   GDR_CALL_GOTO(rc, done, gdr_box_section_props(&p, &sp));
   GDR_CALL_GOTO(rc, done, gdr_info_box_beam(&p, &sp, &b));
   if (!outdir) {
@@ -299,6 +318,7 @@ int gdr_info_run(const char *deck_path, const char *outdir, FILE *log)
   snprintf(path, sizeof path, "%s/section.csv", outdir);
   GDR_CALL_GOTO(rc, done, gdr_info_write_section_csv(path, &sp, &b));
   if (log) {
+    print_box_mesh(&p, &lay, log);
     print_section(&p, &sp, &b, log);
     if (ncards > 1) {
       fprintf(log, "  (the deck has %d *BOX GIRDER cards; the first is shown)\n", ncards);

@@ -1,7 +1,8 @@
 /* test_info.c — `girder info` and `girder mesh` through the CLI: the single-cell rectangular box
  * against the closed-form section properties (Bredt–Batho torsion, Euler–Bernoulli and
  * Timoshenko beam, benchmarks.md section 5), the plain deck of `girder mesh` read back by girder
- * (same model, same frequencies and displacements) and run by CalculiX (issue 3 section 2). */
+ * (same model, same frequencies and displacements) and run by CalculiX (issue 3 section 2), and
+ * the split around the section that `girder info` prints. */
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -120,6 +121,36 @@ START_TEST(test_single_cell_closed_forms)
          "Timoshenko %.5f Hz (closed forms to %.0e)\n",
          A, Iyy, J, f_eb1, f_t1, CLOSED_TOL);
   tu_csv_free(&c);
+}
+END_TEST
+
+/* The split around the section that `girder info` prints (tools/refine.py scales it). */
+START_TEST(test_info_mesh_split)
+{
+  const char *dir = tu_scratch_dir("info-split");
+  char *out = NULL;
+  int st = girder(&out, "info input/box40.inp -o %s", dir);
+  ck_assert_msg(st == 0, "girder info exit %d:\n%s", st, out);
+  ck_assert_msg(strstr(out, "box girder mesh: NX 200 x NAROUND 24 = 2 x 3 (cantilevers) + 4 x 3 "
+                            "(bays) + 3 x 2 (webs), split by wall length\n"),
+                "no split line for box40:\n%s", out);
+  free(out);
+  st = girder(&out, "info %s -o %s", SINGLE_CELL, dir);
+  ck_assert_msg(st == 0, "girder info exit %d:\n%s", st, out);
+  ck_assert_msg(strstr(out, "box girder mesh: NX 20 x NAROUND 12 = 2 x 4 (bays) + 2 x 2 (webs)"),
+                "no split line for the single cell (no cantilevers):\n%s", out);
+  free(out);
+  const char *deck = path_in(dir, "given.inp");
+  ck_assert_int_eq(tu_write_file(deck, "*BOX GIRDER, NX=20, N CANTILEVER=2, N BAY=5, N WEB=3, "
+                                       "DIAPHRAGMS=YES\n"),
+                   0);
+  st = girder(&out, "info %s -o %s", deck, dir);
+  ck_assert_msg(st == 0, "girder info exit %d:\n%s", st, out);
+  ck_assert_msg(strstr(out, "NX 20 x NAROUND 33 = 2 x 2 (cantilevers) + 4 x 5 (bays) + 3 x 3 "
+                            "(webs), given by N CANTILEVER, N BAY, N WEB\n") &&
+                    strstr(out, "end diaphragms: 2 ends x 2 cells x 5 x 3 elements"),
+                "no given split line:\n%s", out);
+  free(out);
 }
 END_TEST
 
@@ -349,6 +380,7 @@ int main(void)
   tcase_set_timeout(ti, 60);
   tcase_add_test(ti, test_single_cell_closed_forms);
   tcase_add_test(ti, test_info_without_box);
+  tcase_add_test(ti, test_info_mesh_split);
   suite_add_tcase(s, ti);
   TCase *tm = tcase_create("mesh");
   tcase_set_timeout(tm, 120);

@@ -1,14 +1,24 @@
 #!/usr/bin/python3
 """Mesh refinement study of a *BOX GIRDER deck (issue 3 section 3).
 
-Runs the deck at refinement factors 1, 2, 4 (optionally 8): NX and NAROUND of the *BOX GIRDER
-card are multiplied by the factor (the refined decks are written to a temporary directory), and
-the frequency step asks for more modes on the finer levels so that every coarse mode finds its
-partner.  Modes are matched across levels by shape, not by index: the MAC of the translations
-at the nodes that all levels share (the coarse mesh's nodes, found by their coordinates) against
-the finest level.  For each of the first N modes of the coarsest level the table gives the
-frequency per level, the change per level, the observed order of convergence from the last three
-levels p = log2((f_a - f_b) / (f_b - f_c)) and the Richardson extrapolation
+Runs the deck at refinement factors 1, 2, 4 (optionally 8): NX and the split around the section
+(N CANTILEVER, N BAY, N WEB of the *BOX GIRDER card: elements across each cantilever, across
+each bay of the top slab and bottom flange, down each web) are multiplied by the factor, so
+that every element of a level is cut into factor x factor elements of the next and the levels
+nest.  The base split is the card's own when it gives N BAY and N WEB, else the one that the
+length-weighted split of NAROUND chose, read from the "box girder mesh:" line of `girder info`
+(multiplying NAROUND alone would split it afresh at every level, 24/48/96 giving c, k, w =
+3,3,2 / 4,7,4 / 7,13,10 for the reference bridge, and the meshes would not nest).  The refined
+decks are written to a temporary directory, and the frequency step asks for more modes on the
+finer levels so that every coarse mode finds its partner.
+
+Modes are matched across levels by shape, not by index: the MAC of the translations at the
+coarse mesh's nodes (found by their coordinates in every level, exactly since the levels nest)
+against each coarse mode, pairs taken by decreasing MAC, each fine mode used once.  For each of
+the first N modes of the coarsest level the table gives the frequency per level, the change per
+level, the observed order of convergence from the last three levels
+p = log2((f_a - f_b) / (f_b - f_c)) (with four or more levels also the order of the three
+before, `order_prev`, to show whether p has settled) and the Richardson extrapolation
 f_c + (f_c - f_b) / (2^p - 1) (with p = 2, the element's nominal order, when the changes do not
 shrink monotonically; flagged in the `order_note` column).
 
@@ -59,13 +69,60 @@ def norm_name(k):
     return re.sub(r"[\s_]+", " ", k.strip().upper())
 
 
-def refine_deck(text, factor, nmodes):
-    """Deck text with NX, NAROUND scaled by factor and the first *FREQUENCY asking nmodes."""
+SPLIT_NAMES = ("N CANTILEVER", "N BAY", "N WEB")
+
+
+def box_card(text):
+    """[(name, value)] of the deck's one *BOX GIRDER card, names normalised."""
+    cards = [box_card_params(line.strip())[1] for line in text.splitlines()
+             if re.match(r"^\*\s*BOX\s+GIRDER\b", line.strip().upper())]
+    if len(cards) != 1:
+        raise SystemExit("refine.py: the deck needs exactly one *BOX GIRDER card to refine "
+                         "(it has %d)" % len(cards))
+    return [(norm_name(k), v) for k, v in cards[0]]
+
+
+MESH_LINE = re.compile(r"box girder mesh: NX (\d+) x NAROUND (\d+) = "
+                       r"(?:2 x (\d+) \(cantilevers\) \+ )?\d+ x (\d+) \(bays\) \+ "
+                       r"\d+ x (\d+) \(webs\)")
+
+
+def base_split(girder, deck_path, text, work, env):
+    """(nx, c, k, w) of the deck: the card's N CANTILEVER / N BAY / N WEB when it gives them
+    (c = 0 without cantilevers), else the split `girder info` reports."""
+    params = dict(box_card(text))
+    if "N BAY" in params or "N WEB" in params:
+        try:
+            nx = int(params.get("NX", "200"))
+            c = int(params.get("N CANTILEVER", "0"))
+            k, w = int(params["N BAY"]), int(params["N WEB"])
+        except (KeyError, ValueError, TypeError):
+            raise SystemExit("refine.py: %s: NX, N CANTILEVER, N BAY, N WEB must be integers, "
+                             "N BAY and N WEB given together" % deck_path)
+        return nx, c, k, w, "given on the card"
+    p = subprocess.run([girder, "info", deck_path, "-o", os.path.join(work, "info")],
+                       capture_output=True, text=True, env=env)
+    m = MESH_LINE.search(p.stdout)
+    if p.returncode != 0 or not m:
+        sys.stderr.write(p.stdout + p.stderr)
+        raise SystemExit("refine.py: girder info on %s gave no box girder mesh line (exit %d)"
+                         % (deck_path, p.returncode))
+    nx, c, k, w = int(m.group(1)), int(m.group(3) or 0), int(m.group(4)), int(m.group(5))
+    return nx, c, k, w, "from the length-weighted split of NAROUND %s" % m.group(2)
+
+
+def refine_deck(text, factor, nmodes, split):
+    """Deck text with NX and the split (nx, c, k, w) scaled by factor on its *BOX GIRDER card
+    (NAROUND, if given, scaled with them: it must agree) and the first *FREQUENCY asking
+    nmodes."""
     out = []
     lines = text.splitlines()
     seen_box = False
     in_freq = False
-    defaults = {"NX": 200, "NAROUND": 24}
+    nx, c, k, w = split
+    scaled = {"NX": nx * factor, "N BAY": k * factor, "N WEB": w * factor}
+    if c > 0:
+        scaled["N CANTILEVER"] = c * factor
     for line in lines:
         s = line.strip()
         up = s.upper()
@@ -80,17 +137,15 @@ def refine_deck(text, factor, nmodes):
                 raise SystemExit("refine.py: more than one *BOX GIRDER card")
             seen_box = True
             head, params = box_card_params(s)
-            got = {}
             new = []
-            for k, v in params:
-                n = norm_name(k)
-                if n in defaults:
-                    got[n] = int(v)
+            for name, v in params:
+                n = norm_name(name)
+                if n in scaled or n in SPLIT_NAMES:
+                    continue
+                if n == "NAROUND":
                     v = str(int(v) * factor)
-                new.append(k if v is None else "%s=%s" % (k, v))
-            for n, d in defaults.items():
-                if n not in got:
-                    new.append("%s=%d" % (n, d * factor))
+                new.append(name if v is None else "%s=%s" % (name, v))
+            new += ["%s=%d" % (n, v) for n, v in scaled.items()]
             out.append(", ".join([head] + new))
             continue
         if re.match(r"^\*\s*FREQUENCY\b", up):
@@ -178,11 +233,14 @@ def main():
 
     res = []
     try:
+        *split, how = base_split(a.girder, a.deck, text, work, env)
+        print("base mesh: NX %d, c, k, w = %d, %d, %d (%s); level xF has NX %d F, "
+              "N CANTILEVER %d F, N BAY %d F, N WEB %d F" % (*split, how, *split))
         for lev in levels:
             nm = a.modes if lev == 1 else a.modes + a.extra
             dp = os.path.join(work, "level-x%d.inp" % lev)
             with open(dp, "w") as f:
-                f.write(refine_deck(text, lev, nm))
+                f.write(refine_deck(text, lev, nm, split))
             step, wall, neq, _ = run_level(a.girder, dp, os.path.join(work, "x%d" % lev),
                                            a.ordering, env)
             freqs, classes = read_freqs(os.path.join(step, "frequencies.csv"))
@@ -196,9 +254,9 @@ def main():
             print("level x%d: %d equations, %d modes, %.1f s" % (lev, neq, len(freqs), wall))
             sys.stdout.flush()
 
-        # the coarse nodes and, on each level, the node at the same place: exact where the
-        # meshes nest, else the nearest node of the same cross-section station (the split of
-        # NAROUND over the walls need not scale with the factor)
+        # the coarse nodes and, on each level, the node at the same place: exact since the
+        # levels nest; the nearest node of the same cross-section station is the fallback
+        # that would show (and report) a level that does not
         xc = res[0]["x"]
         idx = [np.arange(len(xc))]
         for r in res[1:]:
@@ -261,6 +319,10 @@ def main():
                     r["mac_x%d" % lev] = macs[li][j]
             p = float("nan")
             note = ""
+            if len(f) >= 4:
+                d0, d1 = f[-4] - f[-3], f[-3] - f[-2]
+                r["order_prev"] = math.log2(d0 / d1) if d1 != 0.0 and d0 / d1 > 0.0 else \
+                    float("nan")
             if len(f) >= 3:
                 d1, d2 = f[-3] - f[-2], f[-2] - f[-1]
                 if d2 != 0.0 and d1 / d2 > 1.0:
@@ -286,8 +348,8 @@ def main():
         cols += ["index_x%d" % lev for lev in levels[1:]]
         cols += ["change_x%d_pct" % lev for lev in levels[1:]]
         cols += ["mac_x%d" % lev for lev in levels[1:]]
-        cols += ["order", "order_note", "f_richardson_hz", "err_x1_pct", "err_finest_pct",
-                 "mac_min"]
+        cols += ["order"] + (["order_prev"] if len(levels) >= 4 else [])
+        cols += ["order_note", "f_richardson_hz", "err_x1_pct", "err_finest_pct", "mac_min"]
         with open(out + ".csv", "w", newline="") as fcsv:
             w = csv.writer(fcsv)
             w.writerow(cols)
@@ -296,13 +358,15 @@ def main():
 
         # table on stdout
         hdr = "mode " + " ".join("%10s" % ("x%d Hz" % lev) for lev in levels)
-        hdr += "  %8s %8s  %6s %11s %7s  class" % ("chg %", "order", "MACmin", "Richardson",
-                                                 "err x1%")
+        prev = len(levels) >= 4
+        hdr += "  %8s %8s%s  %6s %11s %7s  class" % (
+            "chg %", "order", " %8s" % "prev" if prev else "", "MACmin", "Richardson", "err x1%")
         print(hdr)
         for r in rows:
             s = "%4d " % r["mode"] + " ".join("%10.4f" % r["f_x%d_hz" % lev] for lev in levels)
-            s += "  %8.3f %8.2f  %6.3f %11.4f %7.2f  %s%s" % (
-                r["change_x%d_pct" % levels[-1]], r["order"], r["mac_min"], r["f_richardson_hz"],
+            s += "  %8.3f %8.2f%s  %6.3f %11.4f %7.2f  %s%s" % (
+                r["change_x%d_pct" % levels[-1]], r["order"],
+                " %8.2f" % r["order_prev"] if prev else "", r["mac_min"], r["f_richardson_hz"],
                 r["err_x1_pct"], r["class"], (" (" + r["order_note"] + ")") if r["order_note"]
                 else "")
             print(s)
@@ -322,7 +386,7 @@ def main():
         for r in rows:
             ax[0].plot(levels, [r["f_x%d_hz" % lev] for lev in levels], "o-", ms=3)
         ax[0].set_xscale("log", base=2)
-        ax[0].set_xlabel("refinement factor (NX, NAROUND x factor)")
+        ax[0].set_xlabel("refinement factor (NX, N CANTILEVER, N BAY, N WEB x factor)")
         ax[0].set_ylabel("frequency [Hz]")
         ax[0].set_title("first %d modes, matched by shape (MAC)" % nmodes)
         for r in rows:

@@ -9,8 +9,9 @@ nest.  The base split is the card's own when it gives N BAY and N WEB, else the 
 length-weighted split of NAROUND chose, read from the "box girder mesh:" line of `girder info`
 (multiplying NAROUND alone would split it afresh at every level, 24/48/96 giving c, k, w =
 3,3,2 / 4,7,4 / 7,13,10 for the reference bridge, and the meshes would not nest).  The refined
-decks are written to a temporary directory, and the frequency step asks for more modes on the
-finer levels so that every coarse mode finds its partner.
+decks, with the first frequency step as their only step, are written to a temporary directory,
+and the frequency step asks for more modes on the finer levels so that every coarse mode finds
+its partner.
 
 Modes are matched across levels by shape, not by index: the MAC of the translations at the
 coarse mesh's nodes (found by their coordinates in every level, exactly since the levels nest)
@@ -153,7 +154,31 @@ def refine_deck(text, factor, nmodes, split):
         out.append(line)
     if not seen_box:
         raise SystemExit("refine.py: the deck has no *BOX GIRDER card to refine")
-    return "\n".join(out) + "\n"
+    return "\n".join(frequency_step_only(out)) + "\n"
+
+
+def frequency_step_only(lines):
+    """The model data and the first step with *FREQUENCY; every other step left out (box40's
+    passage would build its stress fields on every level: at x8, 1.8 M equations, that ran out
+    of 23 GiB where the frequency step alone needs about 7)."""
+    out, step, kept = [], None, False
+    for line in lines:
+        up = line.strip().upper()
+        if step is None:
+            if re.match(r"^\*\s*STEP\b", up):
+                step = [line]
+            else:
+                out.append(line)
+            continue
+        step.append(line)
+        if re.match(r"^\*\s*END\s+STEP\b", up):
+            if not kept and any(re.match(r"^\*\s*FREQUENCY\b", x.strip().upper()) for x in step):
+                out += step
+                kept = True
+            step = None
+    if not kept:
+        raise SystemExit("refine.py: the deck has no *STEP with *FREQUENCY")
+    return out
 
 
 def read_freqs(path):

@@ -226,6 +226,11 @@ def run_level(girder, deck_path, outdir, ordering, env):
     return step, wall, int(m.group(1)) if m else 0, p.stdout
 
 
+def pct(d, f):
+    """100 d / f; NaN for a rigid-body mode (f = 0, a deck without every support)."""
+    return 100.0 * d / f if f != 0.0 else float("nan")
+
+
 def mac(a, b):
     ab = float(np.dot(a, b))
     return ab * ab / (float(np.dot(a, a)) * float(np.dot(b, b)))
@@ -340,7 +345,7 @@ def main():
                 r["f_x%d_hz" % lev] = f[li]
                 r["index_x%d" % lev] = match[li][j] + 1
                 if li > 0:
-                    r["change_x%d_pct" % lev] = 100.0 * (f[li] - f[li - 1]) / f[li]
+                    r["change_x%d_pct" % lev] = pct(f[li] - f[li - 1], f[li])
                     r["mac_x%d" % lev] = macs[li][j]
             p = float("nan")
             note = ""
@@ -363,8 +368,8 @@ def main():
             r["order"] = p
             r["order_note"] = note
             r["f_richardson_hz"] = fe
-            r["err_x1_pct"] = 100.0 * (f[0] - fe) / fe
-            r["err_finest_pct"] = 100.0 * (f[-1] - fe) / fe
+            r["err_x1_pct"] = pct(f[0] - fe, fe)
+            r["err_finest_pct"] = pct(f[-1] - fe, fe)
             r["mac_min"] = min(macs[li][j] for li in range(1, len(res)))
             rows.append(r)
 
@@ -408,23 +413,32 @@ def main():
         import matplotlib.pyplot as plt
 
         fig, ax = plt.subplots(1, 2, figsize=(12, 5))
+        # global modes in colour and named, the distortion / local ones thin and grey: the
+        # two families converge differently
+        def style(r):
+            if r["class"] == "distortion/local":
+                return {"color": "0.65", "lw": 0.8, "ms": 2}
+            return {"lw": 1.5, "ms": 3, "label": "%d %s" % (r["mode"], r["class"])}
+
         for r in rows:
-            ax[0].plot(levels, [r["f_x%d_hz" % lev] for lev in levels], "o-", ms=3)
+            ax[0].plot(levels, [r["f_x%d_hz" % lev] for lev in levels], "o-", **style(r))
         ax[0].set_xscale("log", base=2)
         ax[0].set_xlabel("refinement factor (NX, N CANTILEVER, N BAY, N WEB x factor)")
         ax[0].set_ylabel("frequency [Hz]")
         ax[0].set_title("first %d modes, matched by shape (MAC)" % nmodes)
         for r in rows:
-            e = [abs(r["f_x%d_hz" % lev] - r["f_richardson_hz"]) / r["f_richardson_hz"]
-                 for lev in levels]
+            fr = r["f_richardson_hz"]
+            if not fr > 0.0:
+                continue  # a rigid-body mode
+            e = [abs(r["f_x%d_hz" % lev] - fr) / fr for lev in levels]
             e = [max(v, 1e-9) for v in e]
-            ax[1].loglog(levels, e, "o-", ms=3)
+            ax[1].loglog(levels, e, "o-", **style(r))
         ref = [0.01 / lev ** 2 for lev in levels]
         ax[1].loglog(levels, ref, "k--", lw=1, label="slope -2")
         ax[1].set_xlabel("refinement factor")
         ax[1].set_ylabel("|f - f_Richardson| / f_Richardson [-]")
-        ax[1].legend()
-        ax[1].set_title(os.path.basename(a.deck))
+        ax[1].legend(fontsize=7)
+        ax[1].set_title(os.path.basename(a.deck) + " (grey: distortion/local)")
         fig.tight_layout()
         fig.savefig(out + ".png", dpi=110)
         print("wrote %s.csv and %s.png" % (out, out))

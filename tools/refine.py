@@ -415,10 +415,15 @@ def main():
         fig, ax = plt.subplots(1, 2, figsize=(12, 5))
         # global modes in colour and named, the distortion / local ones thin and grey: the
         # two families converge differently
+        # (tab10 without its grey, which would read as a local mode)
+        palette = [c for i, c in enumerate(plt.get_cmap("tab10").colors) if i != 7]
+        glob = [r["mode"] for r in rows if r["class"] != "distortion/local"]
+
         def style(r):
             if r["class"] == "distortion/local":
                 return {"color": "0.65", "lw": 0.8, "ms": 2}
-            return {"lw": 1.5, "ms": 3, "label": "%d %s" % (r["mode"], r["class"])}
+            return {"lw": 1.5, "ms": 3, "label": "%d %s" % (r["mode"], r["class"]),
+                    "color": palette[glob.index(r["mode"]) % len(palette)]}
 
         for r in rows:
             ax[0].plot(levels, [r["f_x%d_hz" % lev] for lev in levels], "o-", **style(r))

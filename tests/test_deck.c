@@ -221,7 +221,10 @@ START_TEST(test_deck_errors)
   p = put(dir, "noname.inp", "*NODE, =3\n");
   expect_error(p, GDR_ERR_PARSE, "noname.inp:1", "*NODE", "parameter name");
   free(p);
-  p = put(dir, "many.inp", "*STEP, A, B, C, D, E, F, G, H, I, J, K, L, M, N, O, P, Q\n");
+  /* GDR_DECK_MAXPARAM (32) + 1 parameters */
+  p = put(dir, "many.inp",
+          "*STEP, A, B, C, D, E, F, G, H, I, J, K, L, M, N, O, P, Q, R, S, T, U, V, W, X, Y, Z, "
+          "AA, AB, AC, AD, AE, AF, AG\n");
   expect_error(p, GDR_ERR_PARSE, "many.inp:1", "*STEP", "at most");
   free(p);
   char *missing = join(dir, "does-not-exist.inp");

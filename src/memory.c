@@ -8,14 +8,37 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/mman.h>
+#include <unistd.h>
 
 #define GDR_MEM_ALIGN ((size_t)2 << 20)
+
+/* Heap grown and marked for huge pages by gdr_mem_tune [bytes]: below the mmap threshold, so it
+ * comes from the heap, and with the top pad it covers the small and medium blocks of a box40
+ * run. */
+#define GDR_MEM_HEAP_HUGE ((size_t)30 << 20)
 
 void gdr_mem_tune(void)
 {
   (void)mallopt(M_MMAP_THRESHOLD, 32 << 20); /* glibc's largest allowed value on 64-bit */
   (void)mallopt(M_TRIM_THRESHOLD, INT32_MAX);
   (void)mallopt(M_TOP_PAD, 64 << 20);
+#ifdef MADV_HUGEPAGE
+  /* The blocks below GDR_MEM_HUGE_MIN (sparse-matrix arrays, work vectors, element data) come
+   * from malloc's heap on 4 kB pages, each first touch a fault (about 3 ms per MB here, against
+   * 0.45 ms on huge pages). Grow the heap once, mark what it spans for huge pages and hand it
+   * back: nothing is touched here, and the heap is never trimmed, so later blocks are carved
+   * from huge-page memory. */
+  char *p = malloc(GDR_MEM_HEAP_HUGE);
+  if (p) {
+    char *end = sbrk(0);
+    uintptr_t a = ((uintptr_t)p + GDR_MEM_ALIGN - 1) & ~(uintptr_t)(GDR_MEM_ALIGN - 1);
+    uintptr_t b = (uintptr_t)end & ~(uintptr_t)(GDR_MEM_ALIGN - 1);
+    if (end != (char *)-1 && (uintptr_t)end > (uintptr_t)p && b > a) {
+      (void)madvise((void *)a, b - a, MADV_HUGEPAGE); /* advisory */
+    }
+    free(p);
+  }
+#endif
 }
 
 void *gdr_mem_alloc(size_t bytes)

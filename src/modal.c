@@ -25,6 +25,14 @@
  * still checked against). */
 #define GDR_MODAL_ARPACK_TOL 1e-10
 
+void gdr_modal_result_drop_factor(gdr_modal_result *r)
+{
+  if (r) {
+    gdr_factor_destroy(&r->kfactor);
+    gdr_dofmap_destroy(&r->map);
+  }
+}
+
 void gdr_modal_result_destroy(gdr_modal_result **r)
 {
   if (!r || !*r) {

@@ -7,6 +7,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 #include "girder/deck.h"
 #include "girder/error.h"
@@ -149,6 +150,32 @@ static int run_frequency(const gdr_model *model, int k, const char *stepdir,
   return rc;
 }
 
+/* 1 if a *PASSAGE step after step `after` takes its modes from frequency step k (FREQUENCY=
+ * names it: the first step of that name, as the passage reader resolves it), so that k's factor
+ * of K may still serve a static correction. */
+static int factor_needed(const gdr_input *in, int k, int after)
+{
+  const gdr_model *m = in->model;
+  for (int j = after + 1; j < m->nsteps; j++) {
+    const gdr_step *s = &m->steps[j];
+    if (s->kind != GDR_STEP_EXTENSION || s->ext_card < 0) {
+      continue;
+    }
+    const gdr_deck_card *c = &in->deck->cards[s->ext_card];
+    const char *fs = gdr_passage_is_step_keyword(c->keyword)
+                         ? gdr_deck_param_value(c, "FREQUENCY")
+                         : NULL;
+    int first = -1;
+    for (int i = 0; fs && i < m->nsteps && first < 0; i++) {
+      first = strcasecmp(m->steps[i].name, fs) == 0 ? i : -1;
+    }
+    if (fs && first == k) {
+      return 1;
+    }
+  }
+  return 0;
+}
+
 int gdr_run_deck(const char *deck_path, const gdr_run_opts *opts)
 {
   int rc = 0;
@@ -225,6 +252,12 @@ int gdr_run_deck(const char *deck_path, const gdr_run_opts *opts)
       GDR_CHECK_GOTO(rc, done, 0, GDR_ERR_UNSUPPORTED,
                      "%s:%d: step %d (%s): this procedure is not available in this build",
                      model->files[step->src_file], step->src_line, k + 1, step->name);
+    }
+    /* a factor of K no later passage will use is memory (GBs on fine meshes) given back */
+    for (int i = 0; i <= k; i++) {
+      if (modal[i] && modal[i]->kfactor && !factor_needed(in, i, k)) {
+        gdr_modal_result_drop_factor(modal[i]);
+      }
     }
   }
   if (opts->log) {

@@ -53,6 +53,8 @@ typedef struct gdr_modal_result {
 int gdr_modal_solve(const gdr_model *model, const gdr_step *step, const gdr_solver_opts *opts,
                     gdr_modal_result **out);
 void gdr_modal_result_destroy(gdr_modal_result **r);
+/* Free kfactor and map (the modes stay); r may be NULL. */
+void gdr_modal_result_drop_factor(gdr_modal_result *r);
 
 /* Write frequencies.csv, modes.pvd and mode-<k>.vtu into stepdir. */
 int gdr_modal_write(const char *stepdir, const gdr_model *model, const gdr_modal_result *r);

@@ -531,6 +531,24 @@ int gdr_factor_update(gdr_factor *f, const gdr_csc *a, int *bad_eq)
   return numeric_factor(f, a, bad_eq);
 }
 
+/* B and X wrap the caller's arrays (n x nrhs): X has exactly the shape CHOLMOD wants, so
+ * cholmod_ensure_dense keeps it and the solution lands in x without a copy. The supernodal solve
+ * reads all of B into its workspace before writing X, so x may alias b. */
+static void wrap_dense(const double *b, double *x, size_t n, int nrhs, cholmod_dense *B,
+                       cholmod_dense *X)
+{
+  memset(B, 0, sizeof *B);
+  B->nrow = n;
+  B->ncol = (size_t)nrhs;
+  B->nzmax = n * (size_t)nrhs;
+  B->d = n;
+  B->x = (double *)b; /* read only */
+  B->xtype = CHOLMOD_REAL;
+  B->dtype = CHOLMOD_DOUBLE;
+  *X = *B;
+  X->x = x;
+}
+
 int gdr_factor_solve(const gdr_factor *f, const double *b, double *x, int nrhs)
 {
   GDR_CHECK(f && b && x, GDR_ERR_ARG, "NULL factor or vector");
@@ -539,20 +557,8 @@ int gdr_factor_solve(const gdr_factor *f, const double *b, double *x, int nrhs)
   struct gdr_factor_work *w = f->w;
   cholmod_common *c = &w->c;
   size_t n = (size_t)f->n;
-  /* B and X wrap the caller's arrays: X has exactly the shape CHOLMOD wants, so
-   * cholmod_ensure_dense keeps it and the solution lands in x without a copy. The supernodal
-   * solve reads all of B into its workspace before writing X, so x may alias b. */
   cholmod_dense B, X;
-  memset(&B, 0, sizeof B);
-  B.nrow = n;
-  B.ncol = (size_t)nrhs;
-  B.nzmax = n * (size_t)nrhs;
-  B.d = n;
-  B.x = (double *)b; /* read only */
-  B.xtype = CHOLMOD_REAL;
-  B.dtype = CHOLMOD_DOUBLE;
-  X = B;
-  X.x = x;
+  wrap_dense(b, x, n, nrhs, &B, &X);
   cholmod_dense *xp = &X;
   cholmod_msg[0] = '\0';
   double t0 = now_s();
@@ -589,16 +595,7 @@ static void *solve_worker(void *arg)
   for (int c0 = j->c0; c0 < j->c1 && j->ok; c0 += GDR_SOLVE_CHUNK) {
     int nc = j->c1 - c0 < GDR_SOLVE_CHUNK ? j->c1 - c0 : GDR_SOLVE_CHUNK;
     cholmod_dense B, X;
-    memset(&B, 0, sizeof B);
-    B.nrow = n;
-    B.ncol = (size_t)nc;
-    B.nzmax = n * (size_t)nc;
-    B.d = n;
-    B.x = (double *)j->b + (size_t)c0 * n; /* read only */
-    B.xtype = CHOLMOD_REAL;
-    B.dtype = CHOLMOD_DOUBLE;
-    X = B;
-    X.x = j->x + (size_t)c0 * n;
+    wrap_dense(j->b + (size_t)c0 * n, j->x + (size_t)c0 * n, n, nc, &B, &X);
     cholmod_dense *xp = &X;
     j->ok = cholmod_l_solve2(CHOLMOD_A, j->f->L, &B, NULL, &xp, NULL, &y, &e, &c) && xp == &X &&
             c.status >= 0;

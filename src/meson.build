@@ -37,6 +37,7 @@ gdr_sources = files(
   'modalstress.c',
   'passage.c',
   'passage_corr.c',
+  'threads.c',
   'passage_deck.c',
   'passage_output.c',
   'info.c',

@@ -5,7 +5,6 @@
  * Structural Dynamics, sec. 14.5) and stresses sigma(t) = S q(t) + sum F R in dgemm tiles. */
 #include <cblas.h>
 #include <math.h>
-#include <pthread.h>
 #include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
@@ -21,6 +20,7 @@
 #include "girder/results.h"
 #include "girder/solver.h"
 #include "girder/sparse.h"
+#include "girder/threads.h"
 #include "girder/timing.h"
 #include "passage_corr.h"
 #include "passage_internal.h"
@@ -696,31 +696,21 @@ static void *tile_worker(void *arg)
   return NULL;
 }
 
-/* The envelope over PSG_THREADS workers (the calling thread is one of them); a worker that
- * cannot be started leaves its tiles to the others. */
+/* The envelope over PSG_THREADS workers (the calling thread is one of them); a worker run after
+ * the others (its thread could not be started) finds no tile left. */
 static int tile_loop(const psg_spec *sp, work *w, psg_result *r, const mon_map *mm,
                      const int *frame_of)
 {
   tile_job job[PSG_THREADS];
-  pthread_t tid[PSG_THREADS];
-  int started[PSG_THREADS] = {0};
   atomic_int next;
   atomic_init(&next, 0);
   for (int k = 0; k < PSG_THREADS; k++) {
     job[k] = (tile_job){sp, w, r, mm, frame_of, &next, 0};
   }
-  for (int k = 1; k < PSG_THREADS; k++) {
-    started[k] = pthread_create(&tid[k], NULL, tile_worker, &job[k]) == 0;
-  }
-  tile_worker(&job[0]);
-  int rc = job[0].rc;
-  for (int k = 1; k < PSG_THREADS; k++) {
-    if (started[k]) {
-      pthread_join(tid[k], NULL);
-      if (job[k].rc < 0) {
-        rc = job[k].rc;
-      }
-    }
+  gdr_threads_run(PSG_THREADS, tile_worker, job, sizeof job[0]);
+  int rc = 0;
+  for (int k = 0; k < PSG_THREADS; k++) {
+    rc = job[k].rc < 0 ? job[k].rc : rc;
   }
   if (rc < 0) {
     return gdr_error_push(rc, __func__, __FILE__, __LINE__,

@@ -4,16 +4,15 @@
 #include "passage_corr.h"
 
 #include <math.h>
-#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "girder/error.h"
 #include "girder/memory.h"
 #include "girder/shell.h"
+#include "girder/threads.h"
 
 #define PSG_CORR_CHUNK 16   /* fields evaluated per pass [-] */
-#define PSG_CORR_THREADS 8  /* most parts [-] */
 
 struct psg_corr_part {
   int f0, f1;           /* fields f0 .. f1-1 */
@@ -150,7 +149,7 @@ int psg_corr_build(psg_corr *c, const gdr_mstress *ms, const double *R, int nd, 
   memset(c, 0, sizeof *c);
   c->nf = nf;
   c->nrow = ms->nlive;
-  int np = nthreads < 1 ? 1 : nthreads > PSG_CORR_THREADS ? PSG_CORR_THREADS : nthreads;
+  int np = nthreads < 1 ? 1 : nthreads > GDR_THREADS_MAX ? GDR_THREADS_MAX : nthreads;
   if (np > nf) {
     np = nf > 0 ? nf : 1;
   }
@@ -164,25 +163,13 @@ int psg_corr_build(psg_corr *c, const gdr_mstress *ms, const double *R, int nd, 
     return gdr_error_push(GDR_ERR_NOMEM, __func__, __FILE__, __LINE__,
                           "*PASSAGE: out of memory for %d correction fields", nf);
   }
-  part_job job[PSG_CORR_THREADS];
-  pthread_t tid[PSG_CORR_THREADS];
-  int started[PSG_CORR_THREADS] = {0};
+  part_job job[GDR_THREADS_MAX];
   for (int k = 0; k < np; k++) {
     c->parts[k].f0 = (int)((long)nf * k / np);
     c->parts[k].f1 = (int)((long)nf * (k + 1) / np);
     job[k] = (part_job){&c->parts[k], ms, R, nd, tol};
   }
-  for (int k = 1; k < np; k++) {
-    started[k] = pthread_create(&tid[k], NULL, part_worker, &job[k]) == 0;
-  }
-  part_worker(&job[0]);
-  for (int k = 1; k < np; k++) {
-    if (started[k]) {
-      pthread_join(tid[k], NULL);
-    } else {
-      part_worker(&job[k]); /* could not start a thread: its share here */
-    }
-  }
+  gdr_threads_run(np, part_worker, job, sizeof job[0]);
   int rc = 0;
   for (int k = 0; k < np; k++) {
     psg_corr_part *p = &c->parts[k];

@@ -4,7 +4,6 @@
 #include "girder/solver.h"
 
 #include <math.h>
-#include <pthread.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -17,6 +16,7 @@
 
 #include "girder/error.h"
 #include "girder/memory.h"
+#include "girder/threads.h"
 
 /* Default pivot-ratio threshold. A mechanism (rigid-body motion, unrestrained DOF) leaves a pivot
  * that is pure rounding residue: d_j / A_jj ~ 1e-13 .. 1e-16 in double precision. A legitimate
@@ -615,29 +615,17 @@ int gdr_factor_solve_threads(const gdr_factor *f, const double *b, double *x, in
   GDR_CHECK(f && b && x, GDR_ERR_ARG, "NULL factor or vector");
   GDR_CHECK(f->ok, GDR_ERR_ARG, "solve with a factor whose last factorisation failed");
   GDR_CHECK(nrhs >= 1, GDR_ERR_ARG, "nrhs must be >= 1, got %d", nrhs);
-  int nt = nthreads < 1 ? 1 : nthreads > GDR_SOLVE_THREADS ? GDR_SOLVE_THREADS : nthreads;
+  int nt = nthreads < 1 ? 1 : nthreads > GDR_THREADS_MAX ? GDR_THREADS_MAX : nthreads;
   if (nt > nrhs) {
     nt = nrhs;
   }
-  solve_job job[GDR_SOLVE_THREADS];
-  pthread_t tid[GDR_SOLVE_THREADS];
-  int started[GDR_SOLVE_THREADS] = {0};
+  solve_job job[GDR_THREADS_MAX];
   for (int k = 0; k < nt; k++) {
     job[k] = (solve_job){f, b, x, (int)((long)nrhs * k / nt), (int)((long)nrhs * (k + 1) / nt),
                          CHOLMOD_OK, 0};
   }
   double t0 = now_s();
-  for (int k = 1; k < nt; k++) {
-    started[k] = pthread_create(&tid[k], NULL, solve_worker, &job[k]) == 0;
-  }
-  solve_worker(&job[0]);
-  for (int k = 1; k < nt; k++) {
-    if (started[k]) {
-      pthread_join(tid[k], NULL);
-    } else {
-      solve_worker(&job[k]); /* no thread: its columns here */
-    }
-  }
+  gdr_threads_run(nt, solve_worker, job, sizeof job[0]);
   f->w->t_solve += now_s() - t0;
   f->w->n_solve_rhs += nrhs;
   for (int k = 0; k < nt; k++) {

@@ -70,10 +70,9 @@ int gdr_factor_update(gdr_factor *f, const gdr_csc *a, int *bad_eq);
  * which is why f is modified although the factor itself is not). */
 int gdr_factor_solve(const gdr_factor *f, const double *b, double *x, int nrhs);
 
-/* The same on up to nthreads threads (at most GDR_SOLVE_THREADS), each solving its share of
+/* The same on up to nthreads threads (at most GDR_THREADS_MAX of threads.h), each solving its share of
  * the columns in chunks of 64 with its own CHOLMOD workspace; the factor is only read, so the
  * result is the one of gdr_factor_solve. Safe to call while no other solve uses f. */
-#define GDR_SOLVE_THREADS 8
 int gdr_factor_solve_threads(const gdr_factor *f, const double *b, double *x, int nrhs,
                              int nthreads);
 /* Order of the factorised matrix. */

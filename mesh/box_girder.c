@@ -227,6 +227,7 @@ int gdr_box_params_set(gdr_box_params *p, const char *name, const char *value, c
       {"T WEB", RULE_POSITIVE, &p->t_web},
       {"T CANTILEVER", RULE_NONNEGATIVE, &p->t_cantilever},
       {"LANE OFFSET", RULE_NONNEGATIVE, &p->lane_offset},
+      {"BEARING WIDTH", RULE_NONNEGATIVE, &p->bearing_width},
       {"BOX E", RULE_POSITIVE, &p->mat[GDR_BOX_MAT_BOX].E},
       {"BOX NU", RULE_POISSON, &p->mat[GDR_BOX_MAT_BOX].nu},
       {"BOX RHO", RULE_NONNEGATIVE, &p->mat[GDR_BOX_MAT_BOX].rho},
@@ -420,6 +421,20 @@ static double bot_y(const box_geom *g, int j)
     return -bot_y(g, g->nb - 1 - j);
   }
   return -0.5 * g->bb + g->bb * (double)j / (double)((g->n - 1) * g->k);
+}
+
+/* 1 if point j of the bottom line carries a bearing: the foot of a web with a bearing
+ * (BEARINGS), or a bottom-flange point within half the bearing plate's width of one. */
+static int is_bearing_point(const box_geom *g, const gdr_box_params *p, int j)
+{
+  for (int i = 0; i < g->n; i++) {
+    int used = p->bearings == GDR_BOX_BEARINGS_WEBS || i == 0 || i == g->n - 1;
+    double d = fabs(bot_y(g, j) - web_bot_y(g, i));
+    if (used && (j == i * g->k || d <= 0.5 * p->bearing_width + 1e-9 * g->bb)) {
+      return 1;
+    }
+  }
+  return 0;
 }
 
 /* Section point of web i at position q = 0 (top) … w (foot). */
@@ -994,20 +1009,20 @@ int gdr_box_girder_generate(const gdr_box_params *p, gdr_model *model)
   }
 
   /* node sets */
-  int nbear = p->bearings == GDR_BOX_BEARINGS_WEBS ? n : 2;
-  int bear_pt[GDR_BOX_MAX_WEBS];
-  for (int b = 0; b < nbear; b++) {
-    int i = p->bearings == GDR_BOX_BEARINGS_WEBS ? b : (b == 0 ? 0 : n - 1);
-    bear_pt[b] = web_point(&g, i, g.w);
+  int nbear = 0;
+  for (int j = 0; j < g.nb; j++) {
+    nbear += is_bearing_point(&g, p, j);
   }
   const int dia_nodes_per_end = has_dia ? (n - 1) * (g.k - 1) * (g.w - 1) : 0;
   const int dia_node0 = nn0 + (nx + 1) * nsec; /* first diaphragm interior node */
   GDR_CALL_GOTO(rc, fail, add_pending(ns, &nns, "SUPPORT_A", nbear, -1));
   GDR_CALL_GOTO(rc, fail, add_pending(ns, &nns, "SUPPORT_B", nbear, -1));
   GDR_CALL_GOTO(rc, fail, add_pending(ns, &nns, "BEARINGS", 2 * nbear, -1));
-  for (int b = 0; b < nbear; b++) {
-    ns[0].item[ns[0].n++] = nn0 + bear_pt[b];
-    ns[1].item[ns[1].n++] = nn0 + nx * nsec + bear_pt[b];
+  for (int j = 0; j < g.nb; j++) {
+    if (is_bearing_point(&g, p, j)) {
+      ns[0].item[ns[0].n++] = nn0 + g.nt + j;
+      ns[1].item[ns[1].n++] = nn0 + nx * nsec + g.nt + j;
+    }
   }
   for (int b = 0; b < nbear; b++) {
     ns[2].item[ns[2].n++] = ns[0].item[b];

@@ -661,6 +661,48 @@ START_TEST(test_bearings)
 }
 END_TEST
 
+/* bearing plates: the bottom-flange nodes of the end sections within BEARING WIDTH / 2 of a
+ * bearing's web foot join the support sets (box40 bottom flange: 1 m node spacing, feet at
+ * y = -3, 0, 3 m) */
+START_TEST(test_bearing_width)
+{
+  static const struct {
+    int layout;
+    double width;
+    int n;
+  } cases[] = {{GDR_BOX_BEARINGS_WEBS, 0.0, 3},   {GDR_BOX_BEARINGS_WEBS, 1.0, 3},
+               {GDR_BOX_BEARINGS_WEBS, 2.0, 7},   {GDR_BOX_BEARINGS_WEBS, 6.0, 7},
+               {GDR_BOX_BEARINGS_OUTER, 2.0, 4},  {GDR_BOX_BEARINGS_OUTER, 4.1, 6}};
+  for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
+    gdr_box_params p = gdr_box_params_default();
+    p.nx = 4;
+    p.bearings = cases[c].layout;
+    p.bearing_width = cases[c].width;
+    gdr_model *m = make(&p);
+    const gdr_set *A = nset(m, "SUPPORT_A"), *B = nset(m, "SUPPORT_B");
+    ck_assert_int_eq(A->n, cases[c].n);
+    ck_assert_int_eq(B->n, cases[c].n);
+    ck_assert_int_eq(nset(m, "BEARINGS")->n, 2 * cases[c].n);
+    double zb = -(p.depth - 0.5 * p.t_top - 0.5 * p.t_bottom);
+    for (int i = 0; i < A->n; i++) {
+      const double *xa = m->nodes[A->item[i]].x, *xb = m->nodes[B->item[i]].x;
+      ck_assert_double_eq_tol(xa[0], 0.0, 1e-12);
+      ck_assert_double_eq_tol(xb[0], p.span, 1e-9);
+      ck_assert_double_eq_tol(xa[2], zb, 1e-12);
+      ck_assert_double_eq_tol(xb[1], xa[1], 1e-12);
+      double dmin = HUGE_VAL; /* within half the plate of a used web foot */
+      for (int w = 0; w < 3; w++) {
+        double yf = -3.0 + 3.0 * w;
+        int used = cases[c].layout == GDR_BOX_BEARINGS_WEBS || w != 1;
+        dmin = used ? fmin(dmin, fabs(xa[1] - yf)) : dmin;
+      }
+      ck_assert_double_le(dmin, 0.5 * cases[c].width + 1e-9);
+    }
+    gdr_model_destroy(&m);
+  }
+}
+END_TEST
+
 START_TEST(test_params_set)
 {
   gdr_box_params p = gdr_box_params_default();
@@ -1116,6 +1158,7 @@ int main(void)
   tcase_add_test(tc, test_other_shapes);
   tcase_add_test(tc, test_append_and_clash);
   tcase_add_test(tc, test_bearings);
+  tcase_add_test(tc, test_bearing_width);
   tcase_add_test(tc, test_params_set);
   tcase_add_test(tc, test_params_check);
   tcase_add_test(tc, test_reference_deck);

@@ -221,10 +221,10 @@ START_TEST(test_deck_errors)
   p = put(dir, "noname.inp", "*NODE, =3\n");
   expect_error(p, GDR_ERR_PARSE, "noname.inp:1", "*NODE", "parameter name");
   free(p);
-  /* GDR_DECK_MAXPARAM (32) + 1 parameters */
+  /* GDR_DECK_MAXPARAM (40) + 1 parameters */
   p = put(dir, "many.inp",
           "*STEP, A, B, C, D, E, F, G, H, I, J, K, L, M, N, O, P, Q, R, S, T, U, V, W, X, Y, Z, "
-          "AA, AB, AC, AD, AE, AF, AG\n");
+          "AA, AB, AC, AD, AE, AF, AG, AH, AI, AJ, AK, AL, AM, AN, AO\n");
   expect_error(p, GDR_ERR_PARSE, "many.inp:1", "*STEP", "at most");
   free(p);
   char *missing = join(dir, "does-not-exist.inp");

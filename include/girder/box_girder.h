@@ -41,7 +41,9 @@
  *     top-slab nodes along the whole span nearest to y = -LANE OFFSET / +LANE OFFSET, the two
  *     being mirror images).
  *   Bearings sit at the web feet (bottom flange / web junctions) at both ends: under every web
- *   (BEARINGS=WEBS) or under the two outer webs only (BEARINGS=OUTER). Simply supported span
+ *   (BEARINGS=WEBS) or under the two outer webs only (BEARINGS=OUTER); with BEARING WIDTH > 0
+ *   each takes the bottom-flange nodes of the end section within ±BEARING WIDTH/2 of its web
+ *   foot too (a line support across the flange, as a bearing plate gives). Simply supported span
  *   without rigid-body motion:   SUPPORT_A: ux uy uz (pinned),  SUPPORT_B: uy uz (guided,
  *   free to slide along x). Rotations are free. In a deck:
  *        *BOUNDARY
@@ -58,7 +60,7 @@
  * Deck keyword  *BOX GIRDER, <NAME>=<value>, ...   (no data lines)
  *   Parameter names are case-insensitive; '_' and ' ' are interchangeable (T_TOP = T TOP).
  *   Every parameter is optional; the defaults are the reference bridge (input/box40.inp).
- *   The deck tokenizer allows at most GDR_DECK_MAXPARAM (32) parameters on one card.
+ *   The deck tokenizer allows at most GDR_DECK_MAXPARAM (40) parameters on one card.
  *   name            value                                     default
  *   SPAN            span L [m], > 0                           40.0
  *   WIDTH           overall top slab width [m], > 0           12.0
@@ -90,6 +92,12 @@
  *                   only together with N BAY
  *   TYPE            S4R or S4                                 S4R
  *   BEARINGS        WEBS (under every web) or OUTER           WEBS
+ *   BEARING WIDTH   bearing plate across the bottom flange [m]: 0
+ *                   the support sets take every bottom-flange
+ *                   node of the end section within ±value/2 of
+ *                   a bearing's web foot; 0 = the web foot only
+ *                   (a point support, log-singular in the
+ *                   plane of the shell: see docs/modal.md)
  *   LANE OFFSET     lane centre lines at y = ±value [m], >= 0 1.5
  *   BOX MATERIAL    name of the BOX material                  STEEL_S355
  *   BOX E, BOX NU, BOX RHO     its E [Pa], nu [-], rho [kg/m^3]   200e9, 0.3, 7850
@@ -157,6 +165,7 @@ typedef struct gdr_box_params {
   int elem_type;       /* enum gdr_elem_type (S4R / S4) [-] */
   int bearings;        /* enum gdr_box_bearings [-] */
   double lane_offset;  /* lane centre lines at y = -/+ lane_offset [m] */
+  double bearing_width; /* bearing plate width across the bottom flange, 0 = web foot only [m] */
   gdr_box_material mat[GDR_BOX_NMAT]; /* material slots, enum gdr_box_mat_slot [-] */
   int part_mat[GDR_BOX_NPART];        /* slot used by each enum gdr_box_part [-] */
   int src_line; /* deck line of the generating card, copied to elements/sections [-] */

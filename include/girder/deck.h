@@ -10,9 +10,10 @@
 
 #include <stddef.h>
 
-/* Parameters per keyword line: 32 holds every *BOX GIRDER parameter on one card (input/box40.inp
- * names 15, 18 with the split around the section given by N CANTILEVER, N BAY, N WEB). */
-#define GDR_DECK_MAXPARAM 32
+/* Parameters per keyword line: 40 holds all 33 *BOX GIRDER parameters on one card
+ * (input/box40.inp names 15, 18 with the split around the section given by N CANTILEVER,
+ * N BAY, N WEB). */
+#define GDR_DECK_MAXPARAM 40
 
 typedef struct gdr_deck_param {
   char *name;  /* upper-cased, trimmed; owned by the deck */

@@ -382,7 +382,7 @@ static int correction_fields(const gdr_model *m, const gdr_step *step, const gdr
 {
   int rc = 0;
   gdr_dofmap *map = NULL;
-  gdr_csc *K = NULL, *Kf = NULL;
+  gdr_csc *Kf = NULL;
   gdr_factor *fac = NULL;
   double *rhs = NULL;
   size_t nd = (size_t)w->nd;
@@ -393,9 +393,9 @@ static int correction_fields(const gdr_model *m, const gdr_step *step, const gdr
       memcmp(modes->map->eq, map->eq, sizeof(int) * (size_t)map->ndof) == 0) {
     kf = modes->kfactor;
   } else {
-    GDR_CALL_GOTO(rc, done, gdr_assembly_pattern(m, &K));
-    GDR_CALL_GOTO(rc, done, gdr_assembly_stiffness(m, K));
-    GDR_CALL_GOTO(rc, done, gdr_assembly_restrict(K, map, &Kf));
+    /* on the free equations directly, as the frequency step assembles it */
+    GDR_CALL_GOTO(rc, done, gdr_assembly_pattern_eq(m, map, &Kf));
+    GDR_CALL_GOTO(rc, done, gdr_assembly_stiffness_eq(m, map, Kf));
     gdr_solver_opts o = *so;
     o.group = NULL;
     int bad = -1;
@@ -464,7 +464,6 @@ static int correction_fields(const gdr_model *m, const gdr_step *step, const gdr
   }
 done:
   gdr_factor_destroy(&fac);
-  gdr_csc_destroy(&K);
   gdr_csc_destroy(&Kf);
   gdr_dofmap_destroy(&map);
   return rc;

@@ -93,6 +93,17 @@ int gdr_vbi_deck_road(const gdr_deck *deck, const char *name, double x0, double 
 /* The vehicle defined by the *VEHICLE card deck->cards[card] (errors name file:line). */
 int gdr_vbi_deck_vehicle(const gdr_deck *deck, int card, gdr_vehicle *v);
 
+/* A sweep's data line `QUANTITY, values ...` (the form *VBI SWEEP and *PASSAGE SWEEP share): the
+ * values after the first field, each read by f, into v (1 ... max of them, else a deck error at
+ * the line); *n of them. */
+int gdr_sweep_line_values(const gdr_deck *d, const gdr_deck_card *c, const gdr_deck_line *dl,
+                          const gdr_param_spec *f, int max, gdr_param_value *v, int *n);
+
+/* The values of a SPEED line, from, to, step [km/h] or one speed, expanded into speed (at most
+ * max, else a deck error at the line) [km/h]; *count of them. */
+int gdr_sweep_speeds(const gdr_deck *d, const gdr_deck_card *c, const gdr_deck_line *dl,
+                     const gdr_param_value *pv, int n, int max, double *speed, int *count);
+
 /* Check every VBI card of the deck without running anything: the definitions (*BRIDGE BEAM,
  * *VEHICLE, *ROAD with its profile file, *TMD; names unique per keyword, outside *STEP), and
  * every *VBI / *VBI SWEEP card as its step will read it (inside a step, one a step), its

@@ -27,6 +27,7 @@
 #include "passage_corr.h"
 #include "passage_fatigue.h"
 #include "passage_internal.h"
+#include "passage_sweep.h"
 #include "passage_work.h"
 
 #define PSG_TILE_ELEMS 128 /* element blocks per row tile (18 rows each) [-] */
@@ -149,7 +150,7 @@ static void integrate(int M, long nt, const double *omega, double zeta, double h
 
 /* ------------------------------------------------------------------ the computation */
 
-static void work_free(work *w)
+void psg_work_free(work *w)
 {
   gdr_laneload_destroy(&w->ll);
   free(w->sb.tab);
@@ -622,21 +623,33 @@ void psg_shell_flex(void *ctx, int nc, const double *x, const int *on, double *R
   }
 }
 
-/* The VBI on the first M shell modes (mass-normalised, their frequencies), each axle on its
- * lane's wheels (COUPLING=SHELL). It needs no beam: the VBI's "beam" only carries the modes'
- * frequencies, unit modal masses, the damping and the longest lane (the VBI's span L). */
-static int vbi_on_shell(const gdr_model *m, const psg_spec *sp, const gdr_modal_result *modes,
-                        double L, work *w, gdr_vbi_result *vr, double *t_vbi)
+/* The shell modes and wheels under the axles along the lanes (COUPLING=SHELL): the VBI's shape
+ * table, each contact's lane and, with RESIDUAL=YES, the residual flexibility table; the same
+ * for every crossing on the set-up. */
+static int shell_vbi_setup(const gdr_model *m, const psg_spec *sp, const gdr_modal_result *modes,
+                           work *w)
 {
-  int M = w->M;
-  GDR_CHECK(M <= GDR_BEAM_MAXMODES, GDR_ERR_ARG, "*PASSAGE: COUPLING=SHELL takes at most %d modes",
-            GDR_BEAM_MAXMODES);
+  GDR_CHECK(w->M <= GDR_BEAM_MAXMODES, GDR_ERR_ARG,
+            "*PASSAGE: COUPLING=SHELL takes at most %d modes", GDR_BEAM_MAXMODES);
   shell_basis *sb = &w->sb;
-  GDR_CALL(shell_basis_build(m, modes, M, sb));
+  GDR_CALL(shell_basis_build(m, modes, w->M, sb));
   memcpy(sb->lane, w->clane, sizeof sb->lane);
   if (sp->residual) {
     GDR_CALL(residual_table(w, sb));
   }
+  return 0;
+}
+
+/* The VBI on the first M shell modes (mass-normalised, their frequencies), each axle on its
+ * lane's wheels (COUPLING=SHELL; shell_vbi_setup made the tables). It needs no beam: the VBI's
+ * "beam" only carries the modes' frequencies, unit modal masses, the damping and the longest
+ * lane (the VBI's span L). */
+static int vbi_on_shell(const psg_spec *sp, const gdr_modal_result *modes, double L, work *w,
+                        gdr_vbi_result *vr, double *t_vbi)
+{
+  int M = w->M;
+  shell_basis *sb = &w->sb;
+  memcpy(sb->lane, w->clane, sizeof sb->lane);
   gdr_beam vb;
   GDR_CALL(gdr_beam_init(L, 1.0, 1.0, sp->zeta, M, &vb));
   vb.modal_mass = 1.0;
@@ -644,20 +657,20 @@ static int vbi_on_shell(const gdr_model *m, const psg_spec *sp, const gdr_modal_
     vb.omega[j] = modes->mode[j].omega;
   }
   double mid[GDR_BEAM_MAXMODES], dmid[GDR_BEAM_MAXMODES];
-  psg_shell_shape(sb, 0, 0.5 * sp->lane[0].length, mid, dmid);
+  psg_shell_shape(sb, 0, 0.5 * sp->lane[sp->lane_of[0]].length, mid, dmid);
   GDR_CALL(run_vbi(sp, &vb, sb, mid, vr, &w->cap, t_vbi));
   return 0;
 }
 
 /* The contact forces of every axle at every VBI step (w->cap): the VBI on the beam, or on the
  * shell modes under the lanes' wheels. */
-static int passage_vbi(const gdr_model *m, const psg_spec *sp, const gdr_modal_result *modes,
-                       const gdr_beam *beam, double L, work *w, gdr_vbi_result *vr, double *t_vbi)
+static int passage_vbi(const psg_spec *sp, const gdr_modal_result *modes, work *w,
+                       gdr_vbi_result *vr, double *t_vbi)
 {
   if (sp->coupling == PSG_COUPLE_SHELL) {
-    GDR_CALL(vbi_on_shell(m, sp, modes, L, w, vr, t_vbi));
+    GDR_CALL(vbi_on_shell(sp, modes, w->Lvbi, w, vr, t_vbi));
   } else {
-    GDR_CALL(run_vbi(sp, beam, NULL, NULL, vr, &w->cap, t_vbi));
+    GDR_CALL(run_vbi(sp, &w->beam, NULL, NULL, vr, &w->cap, t_vbi));
   }
   w->nc = w->cap.nc;
   return 0;
@@ -1382,9 +1395,8 @@ done:
 
 /* ------------------------------------------------------------------ the passage */
 
-static int passage_compute(const gdr_model *m, int step, const psg_spec *sp,
-                           const gdr_modal_result *modes, const gdr_factor_opts *so, psg_result *r,
-                           work *w)
+int psg_setup(const gdr_model *m, int step, const psg_spec *sp, const gdr_modal_result *modes,
+              const gdr_factor_opts *so, work *w, psg_result *r)
 {
   int M = sp->nmodes;
   GDR_CHECK(M <= modes->nmodes, GDR_ERR_ARG, "*PASSAGE: MODES=%d but only %d modes available", M,
@@ -1396,15 +1408,11 @@ static int passage_compute(const gdr_model *m, int step, const psg_spec *sp,
   }
   w->M = M;
   w->nd = 6 * m->nnodes;
-  double xmin = HUGE_VAL, Lvbi = 0.0; /* the shell x of a straight lane's x = 0 */
+  double xmin = HUGE_VAL; /* the shell x of a straight lane's x = 0 */
   for (int i = 0; i < m->nnodes; i++) {
     xmin = fmin(xmin, m->nodes[i].x[0]);
   }
-  for (int l = 0; l < sp->nlanes; l++) {
-    Lvbi = fmax(Lvbi, sp->lane[l].length);
-  }
-  gdr_beam beam;
-  GDR_CALL(passage_beam(modes, sp, &beam, r));
+  GDR_CALL(passage_beam(modes, sp, &w->beam, r));
   r->nmodes = M;
   double tset = gdr_timing_now();
   GDR_CALL(make_lanes(m, sp, xmin, w));
@@ -1419,21 +1427,38 @@ static int passage_compute(const gdr_model *m, int step, const psg_spec *sp,
   }
   GDR_CALL(modal_loads(modes, w));
   GDR_CALL(correction_solve(m, step, sp, modes, so, w, r));
+  if (sp->coupling == PSG_COUPLE_SHELL) {
+    GDR_CALL(shell_vbi_setup(m, sp, modes, w));
+  }
+  GDR_CALL(stress_fields(m, sp, modes, w, r));
+  r->t_setup = gdr_timing_now() - tset;
+  return 0;
+}
+
+int psg_crossing(const gdr_model *m, const psg_spec *sp, const gdr_modal_result *modes, work *w,
+                 psg_result *r)
+{
+  int M = w->M;
+  contact_lanes(sp, w->clane);
+  w->Lvbi = 0.0; /* the longest lane the traffic drives on */
+  for (int i = 0; i < sp->ntraffic; i++) {
+    w->Lvbi = fmax(w->Lvbi, sp->lane[sp->lane_of[i]].length);
+  }
   gdr_vbi_result vr;
   gdr_progress_begin(w->progress, "passage: vehicle-bridge interaction", 0);
-  int rc = passage_vbi(m, sp, modes, &beam, Lvbi, w, &vr, &r->t_vbi);
+  int rc = passage_vbi(sp, modes, w, &vr, &r->t_vbi);
   gdr_progress_end(w->progress);
   GDR_CALL(rc);
   GDR_CALL(check_vbi(sp, &w->cap));
   GDR_CALL(passage_range(w));
   r->nt = (int)w->nt;
-  GDR_CALL(stress_fields(m, sp, modes, w, r));
-  r->t_setup = gdr_timing_now() - tset - r->t_vbi;
   GDR_CALL(modal_histories(sp, modes, w, r));
   GDR_CALL(check_modal(M, w->nt, w->Q, w->Qs, r->t));
   mon_map mm[PSG_MAXMON];
   GDR_CALL(envelope(m, sp, w, r, mm));
   GDR_CALL(psg_histories(m, sp, modes, &vr, w, r, mm));
+  r->min_force = vr.min_force;
+  r->contact_lost = vr.contact_lost;
   int mon_col[PSG_MAXMON];
   for (int k = 0; k < sp->nmon; k++) {
     mon_col[k] = mm[k].col;
@@ -1442,10 +1467,44 @@ static int passage_compute(const gdr_model *m, int step, const psg_spec *sp,
   return 0;
 }
 
+void psg_crossing_free(work *w, psg_result *r)
+{
+  void **wa[] = {(void **)&w->P,    (void **)&w->Q,    (void **)&w->Ps,   (void **)&w->Qs,
+                 (void **)&w->ce_n, (void **)&w->ce_f, (void **)&w->ce_c, (void **)&w->ce_cs,
+                 (void **)&w->emx,  (void **)&w->emn,  (void **)&w->eimx, (void **)&w->eimn,
+                 (void **)&w->fat_of_live};
+  for (size_t i = 0; i < sizeof wa / sizeof wa[0]; i++) {
+    free(*wa[i]);
+    *wa[i] = NULL;
+  }
+  capture_free(&w->cap);
+  memset(&w->cap, 0, sizeof w->cap);
+  /* the set-up's part of r stays: the rows, the beam, the lanes' ends and the set-up times */
+  psg_result keep = *r;
+  r->ms = NULL;
+  psg_result_free(r);
+  r->ms = keep.ms;
+  r->nrow = keep.nrow;
+  r->nmodes = keep.nmodes;
+  r->has_beam = keep.has_beam;
+  r->f_beam = keep.f_beam;
+  r->beam_L = keep.beam_L;
+  r->beam_EI = keep.beam_EI;
+  r->beam_mu = keep.beam_mu;
+  memcpy(r->lane_ends, keep.lane_ends, sizeof r->lane_ends);
+  r->t_setup = keep.t_setup;
+  r->nfield = keep.nfield;
+  r->corr_fill = keep.corr_fill;
+  r->t_operators = keep.t_operators;
+  r->t_corr_solve = keep.t_corr_solve;
+  r->t_corr_stress = keep.t_corr_stress;
+  r->corr_factor_reused = keep.corr_factor_reused;
+}
+
 /* The extremes of the envelope (max and min of every tensor component, the von Mises max) with
  * their element, surface and step, outside the EXTREMES EXCLUDE set, and the dynamic
  * amplification factors. */
-static void summarise(const gdr_model *m, const psg_spec *sp, psg_result *r)
+void psg_summarise(const gdr_model *m, const psg_spec *sp, psg_result *r)
 {
   int n = 0;
   for (int c = 0; c < 6; c++) {
@@ -1536,10 +1595,15 @@ int gdr_passage_step_run(const gdr_deck *deck, const gdr_model *model, int step,
   GDR_CHECK_GOTO(rc, done, s->sp, GDR_ERR_NOMEM, "*PASSAGE: out of memory");
   GDR_CALL_GOTO(rc, done, psg_parse(deck, model, step, s->sp));
   rc = passage_modes(model, step, s->sp, modal_by_step, solver, log, &own, &modes);
-  rc = rc < 0 ? rc : passage_compute(model, step, s->sp, modes, &solver->factor, &s->r, &w);
-  if (rc == 0) {
-    summarise(model, s->sp, &s->r);
-    rc = psg_result_check(model, &s->r);
+  rc = rc < 0 ? rc : psg_setup(model, step, s->sp, modes, &solver->factor, &w, &s->r);
+  if (rc == 0 && s->sp->sweep.on) {
+    rc = psg_sweep_run(model, s->sp, modes, &w, &s->r, &s->sw);
+  } else if (rc == 0) {
+    rc = psg_crossing(model, s->sp, modes, &w, &s->r);
+    if (rc == 0) {
+      psg_summarise(model, s->sp, &s->r);
+      rc = psg_result_check(model, &s->r);
+    }
   }
   if (rc < 0) { /* what failed while computing is named at the step's *PASSAGE card */
     const gdr_deck_card *c = &deck->cards[s->sp->card];
@@ -1547,7 +1611,7 @@ int gdr_passage_step_run(const gdr_deck *deck, const gdr_model *model, int step,
                    deck->files[c->file], c->line, model->steps[step].name);
   }
 done:
-  work_free(&w);
+  psg_work_free(&w);
   gdr_modal_result_destroy(&own);
   if (rc < 0) {
     gdr_passage_step_destroy(&s);
@@ -1562,6 +1626,7 @@ void gdr_passage_step_destroy(gdr_passage_step **s)
     return;
   }
   psg_result_free(&(*s)->r);
+  psg_sweep_result_free(&(*s)->sw);
   psg_spec_free((*s)->sp);
   free((*s)->sp);
   free(*s);

@@ -180,6 +180,14 @@ static const gdr_keyword_spec specs[] = {
      "name, NODE AT, x, y, z [m]; surface TOP, MID or BOTTOM (default TOP); at most "
      PSG_STR(GDR_PASSAGE_MAX_MONITORS) " monitors",
      "histories of element stresses and node displacements of the *PASSAGE step it follows"},
+    {"PASSAGE SWEEP", GDR_KW_STEP, 0, psg_sweep_params,
+     "one line each: SPEED, from, to, step [km/h] (or SPEED, v; 0 < v <= 1000, at most " PSG_STR(
+         PSG_SWEEP_MAXSPEED) " speeds); CLASS, A ... H or SMOOTH (at most " PSG_STR(
+         PSG_SWEEP_MAXVAL) "); LANE, *LANE names (at most " PSG_STR(
+         GDR_PASSAGE_MAX_VEHICLES) " lanes in the step); at most " PSG_STR(
+         PSG_SWEEP_MAXCASES) " crossings",
+     "many crossings of the *PASSAGE step it follows on one set-up: every combination of speeds "
+     "(of every vehicle), road classes and lanes (of every vehicle), over road realisations"},
     {"FATIGUE DETAIL", GDR_KW_MODEL, 0, psg_fatigue_detail_params,
      "with TYPE=USER: 2 to 9 lines range [MPa], cycles [-], to smaller ranges and more cycles; "
      "otherwise none",
@@ -195,8 +203,9 @@ static const gdr_keyword_spec specs[] = {
     {NULL, 0, 0, NULL, NULL, NULL},
 };
 
-static const char *const keywords[] = {"PASSAGE", "PASSAGE MONITOR", "FATIGUE DETAIL",
-                                       "FATIGUE", "LANE", NULL};
+static const char *const keywords[] = {"PASSAGE",         "PASSAGE MONITOR", "PASSAGE SWEEP",
+                                       "FATIGUE DETAIL", "FATIGUE",         "LANE",
+                                       NULL};
 
 const gdr_keyword_spec *gdr_passage_keyword_specs(void)
 {
@@ -214,8 +223,7 @@ int gdr_passage_is_step_keyword(const char *kw)
 }
 
 
-/* the named card of keyword kw, -1 if none */
-static int find_card(const gdr_deck *d, const char *kw, const char *name)
+int psg_find_card(const gdr_deck *d, const char *kw, const char *name)
 {
   char up[GDR_NAME_LEN], cn[GDR_NAME_LEN];
   gdr_deck_upper_copy(up, sizeof up, name);
@@ -573,7 +581,7 @@ static int parse_bridge(const gdr_deck *d, const gdr_deck_card *c, const gdr_par
   if (v[PP_BRIDGE].given) {
     const char *b = v[PP_BRIDGE].text;
     /* the VBI module reads the beam (also SECTION=BOX, from the *BOX GIRDER card) */
-    if (find_card(d, "BRIDGE BEAM", b) < 0) {
+    if (psg_find_card(d, "BRIDGE BEAM", b) < 0) {
       return gdr_deck_error(d, c->file, c->line, c->keyword,
                             "BRIDGE=%s: no *BRIDGE BEAM of that name", b);
     }
@@ -584,7 +592,7 @@ static int parse_bridge(const gdr_deck *d, const gdr_deck_card *c, const gdr_par
   }
   sp->zeta = real_or(&v[PP_DAMPING], zeta_default);
   if (v[PP_ROAD].given) {
-    int rc_ = find_card(d, "ROAD", v[PP_ROAD].text);
+    int rc_ = psg_find_card(d, "ROAD", v[PP_ROAD].text);
     if (rc_ < 0) {
       return gdr_deck_error(d, c->file, c->line, c->keyword, "ROAD=%s: no *ROAD of that name",
                             v[PP_ROAD].text);
@@ -697,7 +705,7 @@ static int traffic_lane(const gdr_deck *d, const gdr_model *m, const gdr_deck_ca
   psg_lane *ln = &sp->lane[sp->nlanes];
   memset(ln, 0, sizeof *ln);
   if (named) {
-    int lc = find_card(d, "LANE", v->text);
+    int lc = psg_find_card(d, "LANE", v->text);
     if (lc < 0) {
       return gdr_deck_error(d, dl->file, dl->line, c->keyword,
                             "field 4: no *LANE named %s (nor a number: a lane centre y)", name);
@@ -732,7 +740,7 @@ static int parse_traffic_line(const gdr_deck *d, const gdr_model *m, const gdr_d
     GDR_CALL(gdr_field_read(d, c, dl, k, &f_traffic[k], &v[k]));
   }
   GDR_CALL(traffic_lane(d, m, c, dl, &v[TF_LANE], i, sp));
-  int vc = find_card(d, "VEHICLE", dl->field[0]);
+  int vc = psg_find_card(d, "VEHICLE", dl->field[0]);
   if (vc < 0) {
     return gdr_deck_error(d, dl->file, dl->line, c->keyword, "unknown vehicle '%s'",
                           dl->field[0]);
@@ -779,8 +787,8 @@ static double vbi_span(const psg_spec *sp, int i)
     return sp->lane[sp->lane_of[i]].length;
   }
   double L = 0.0;
-  for (int l = 0; l < sp->nlanes; l++) {
-    L = fmax(L, sp->lane[l].length);
+  for (int k = 0; k < sp->ntraffic; k++) {
+    L = fmax(L, sp->lane[sp->lane_of[k]].length);
   }
   return L;
 }
@@ -807,29 +815,30 @@ static int vbi_interval(const gdr_vbi_traffic *tr, int n, double L, double free_
 
 /* Each vehicle leaves the span, no faster than the speed limit, after enough steps to be seen
  * crossing it. */
-static int check_crossings(const gdr_deck *d, const gdr_deck_card *c, const psg_spec *sp)
+static int check_crossings(const gdr_deck *d, const gdr_deck_card *c, const psg_spec *sp,
+                           int file, int line)
 {
   for (int i = 0; i < sp->ntraffic; i++) {
-    const gdr_deck_line *dl = &c->data[i];
+    const int f = line > 0 ? file : c->data[i].file, ln = line > 0 ? line : c->data[i].line;
     const gdr_vbi_traffic *tr = &sp->tr[i];
     double L = vbi_span(sp, i);
     double ta, tb;
     if (vbi_interval(tr, 1, L, 0.0, 0.0, &ta, &tb) < 0) {
-      return gdr_deck_error(d, dl->file, dl->line, c->keyword,
+      return gdr_deck_error(d, f, ln, c->keyword,
                             "vehicle %s stops before leaving the %.4g m span (%g km/h, "
                             "acceleration %g m/s2)",
                             tr->vehicle->name, L, tr->speed * GDR_KMH, tr->accel);
     }
     double cross = tb - ta, v_exit = tr->speed + tr->accel * cross;
     if (v_exit * GDR_KMH > GDR_PASSAGE_MAX_SPEED_KMH) {
-      return gdr_deck_error(d, dl->file, dl->line, c->keyword,
+      return gdr_deck_error(d, f, ln, c->keyword,
                             "vehicle %s leaves the span at %.4g km/h (acceleration %g m/s2); at "
                             "most %d km/h",
                             tr->vehicle->name, v_exit * GDR_KMH, tr->accel,
                             GDR_PASSAGE_MAX_SPEED_KMH);
     }
     if (cross < GDR_PASSAGE_MIN_CROSSING_STEPS * sp->dt) {
-      return gdr_deck_error(d, dl->file, dl->line, c->keyword,
+      return gdr_deck_error(d, f, ln, c->keyword,
                             "vehicle %s crosses the span in %.4g s, fewer than %d time steps of "
                             "DT=%g s",
                             tr->vehicle->name, cross, GDR_PASSAGE_MIN_CROSSING_STEPS, sp->dt);
@@ -840,8 +849,10 @@ static int check_crossings(const gdr_deck *d, const gdr_deck_card *c, const psg_
 
 /* The time steps of the whole VBI run (approach, crossing, FREE) and the frames of the passage
  * (from the first vehicle's entry on) within their limits: both are computed and stored. */
-static int check_steps(const gdr_deck *d, const gdr_deck_card *c, const psg_spec *sp)
+static int check_steps(const gdr_deck *d, const gdr_deck_card *c, const psg_spec *sp, int file,
+                       int line)
 {
+  const int f = line > 0 ? file : c->file, ln = line > 0 ? line : c->line;
   double L = vbi_span(sp, -1);
   double ta = 0.0, tb = HUGE_VAL, entry = HUGE_VAL;
   if (vbi_interval(sp->tr, sp->ntraffic, L, sp->free_time, sp->approach, &ta, &tb) < 0) {
@@ -850,7 +861,7 @@ static int check_steps(const gdr_deck *d, const gdr_deck_card *c, const psg_spec
   }
   double steps = (tb - ta) / sp->dt;
   if (!(steps <= GDR_PASSAGE_MAX_STEPS)) {
-    return gdr_deck_error(d, c->file, c->line, c->keyword,
+    return gdr_deck_error(d, f, ln, c->keyword,
                           "DT=%g s: the passage (%.4g s with the approach and FREE) takes %.4g "
                           "time steps; at most %d",
                           sp->dt, tb - ta, steps, GDR_PASSAGE_MAX_STEPS);
@@ -862,12 +873,21 @@ static int check_steps(const gdr_deck *d, const gdr_deck_card *c, const psg_spec
     double every = floor(sp->out_interval / sp->dt + 0.5);
     double frames = floor((tb - entry) / sp->dt + 2.0) / every + 1.0;
     if (frames > GDR_PASSAGE_MAX_FRAMES) {
-      return gdr_deck_error(d, c->file, c->line, c->keyword,
+      return gdr_deck_error(d, f, ln, c->keyword,
                             "OUTPUT INTERVAL=%g s gives %.0f frames over the %.4g s of the "
                             "passage; at most %d",
                             sp->out_interval, floor(frames), tb - entry, GDR_PASSAGE_MAX_FRAMES);
     }
   }
+  return 0;
+}
+
+/* a sweep case's crossing and steps, as a *PASSAGE's own (psg_sweep_check) */
+static int check_case(const gdr_deck *d, int file, int line, const psg_spec *cs)
+{
+  const gdr_deck_card *c = &d->cards[cs->card];
+  GDR_CALL(check_crossings(d, c, cs, file, line));
+  GDR_CALL(check_steps(d, c, cs, file, line));
   return 0;
 }
 
@@ -896,14 +916,20 @@ static void x_extent(const gdr_model *m, double *xmin, double *xmax)
   }
 }
 
-/* the traffic line that first drives on lane l */
-static int first_line_of(const psg_spec *sp, int l)
+/* where lane l is first asked for: the traffic line that first drives on it, else the sweep's
+ * LANE line */
+static void first_line_of(const gdr_deck_card *c, const psg_spec *sp, int l, int *file,
+                          int *line)
 {
-  int i = 0;
-  while (i + 1 < sp->ntraffic && sp->lane_of[i] != l) {
-    i++;
+  for (int i = 0; i < sp->ntraffic; i++) {
+    if (sp->lane_of[i] == l) {
+      *file = c->data[i].file;
+      *line = c->data[i].line;
+      return;
+    }
   }
-  return i;
+  *file = sp->sweep.file; /* a lane of the sweep's LANE line only */
+  *line = sp->sweep.line_lane;
 }
 
 /* The lane loads of the passage failed: the first *LANE whose own loads fail is named at the
@@ -922,8 +948,9 @@ static int lane_error(const gdr_deck *d, const gdr_model *m, const gdr_deck_card
       const char *e = gdr_error_last();
       snprintf(msg, sizeof msg, "%s", strncmp(e, "lane 1: ", 8) == 0 ? e + 8 : e);
       gdr_error_clear();
-      const gdr_deck_line *dl = &c->data[first_line_of(sp, l)];
-      return gdr_deck_error(d, dl->file, dl->line, c->keyword, "lane %s (*LANE at line %d): %s",
+      int file, line;
+      first_line_of(c, sp, l, &file, &line);
+      return gdr_deck_error(d, file, line, c->keyword, "lane %s (*LANE at line %d): %s",
                             sp->lane[l].name, d->cards[sp->lane[l].card].line, msg);
     }
     gdr_laneload_destroy(&one);
@@ -951,15 +978,16 @@ static int check_lanes(const gdr_deck *d, const gdr_model *m, const gdr_deck_car
     }
     sp->lane[l].length = ll->nst > 0 ? xmax - xmin : ll->pos[ll->foff[l + 1] - 1];
     if (!(on > 0.0)) {
-      const gdr_deck_line *dl = &c->data[first_line_of(sp, l)];
+      int file, line;
+      first_line_of(c, sp, l, &file, &line);
       double y0, y1;
       loaded_y_range(m, ll, &y0, &y1);
       rc = sp->named_lanes
-               ? gdr_deck_error(d, dl->file, dl->line, c->keyword,
+               ? gdr_deck_error(d, file, line, c->keyword,
                                 "lane %s: the lane (LANE WIDTH=%g m) puts no load on the loaded "
                                 "elements",
                                 sp->lane[l].name, sp->lane_width)
-               : gdr_deck_error(d, dl->file, dl->line, c->keyword,
+               : gdr_deck_error(d, file, line, c->keyword,
                                 "lane centre y = %g m: the lane (LANE WIDTH=%g m) misses the "
                                 "loaded elements (y from %.4g to %.4g m): no load on the deck",
                                 sp->lane[l].y, sp->lane_width, y0, y1);
@@ -1087,6 +1115,28 @@ int gdr_passage_describe(const gdr_deck *deck, const gdr_model *model, int step,
   return 0;
 }
 
+/* the step's *PASSAGE SWEEP, if it has one (its lanes join the traffic's before they are
+ * checked) */
+static int read_sweep(const gdr_deck *d, const gdr_model *m, int step, psg_spec *sp)
+{
+  for (int i = m->steps[step].ext_card + 1; i < d->ncards; i++) {
+    const gdr_deck_card *c = &d->cards[i];
+    if (strcmp(c->keyword, "END STEP") == 0 || strcmp(c->keyword, "STEP") == 0) {
+      break;
+    }
+    if (strcmp(c->keyword, "PASSAGE SWEEP") == 0) {
+      if (sp->sweep.on) {
+        return gdr_deck_error(d, c->file, c->line, c->keyword,
+                              "a second *PASSAGE SWEEP in step %s (the first at line %d): one a "
+                              "step",
+                              m->steps[step].name, d->cards[sp->sweep.card].line);
+      }
+      GDR_CALL(psg_sweep_read(d, m, i, sp));
+    }
+  }
+  return 0;
+}
+
 int psg_parse(const gdr_deck *d, const gdr_model *m, int step, psg_spec *sp)
 {
   memset(sp, 0, sizeof *sp);
@@ -1104,6 +1154,7 @@ int psg_parse(const gdr_deck *d, const gdr_model *m, int step, psg_spec *sp)
   GDR_CALL(check_relevance(d, c, v, sp));
   GDR_CALL(check_settings(d, c, sp));
   GDR_CALL(parse_traffic(d, m, c, sp));
+  GDR_CALL(read_sweep(d, m, step, sp));
   GDR_CALL(check_lanes(d, m, c, sp));
   char why[256];
   sp->single_span = beam_refusal(m, step, sp, why, sizeof why) == NULL;
@@ -1114,8 +1165,11 @@ int psg_parse(const gdr_deck *d, const gdr_model *m, int step, psg_spec *sp)
                           "of any bridge",
                           why);
   }
-  GDR_CALL(check_crossings(d, c, sp));
-  GDR_CALL(check_steps(d, c, sp));
+  GDR_CALL(check_crossings(d, c, sp, 0, 0));
+  GDR_CALL(check_steps(d, c, sp, 0, 0));
+  if (sp->sweep.on) {
+    GDR_CALL(psg_sweep_check(d, sp, check_case));
+  }
   /* monitors: the *PASSAGE MONITOR cards up to *END STEP */
   for (int i = st->ext_card + 1; i < d->ncards; i++) {
     const gdr_deck_card *mc = &d->cards[i];
@@ -1133,6 +1187,7 @@ int psg_parse(const gdr_deck *d, const gdr_model *m, int step, psg_spec *sp)
       GDR_CALL(psg_fatigue_read(d, m, i, &sp->fat));
     }
   }
+  sp->fat.crossings = sp->sweep.on ? (double)sp->sweep.ncase : 1.0;
   return 0;
 }
 
@@ -1173,6 +1228,7 @@ static int check_placement(const gdr_deck *deck, const gdr_model *model)
     } else if (strcmp(c->keyword, "END STEP") == 0 || strcmp(c->keyword, "STEP") == 0) {
       in_passage = 0;
     } else if ((strcmp(c->keyword, "PASSAGE MONITOR") == 0 ||
+                strcmp(c->keyword, "PASSAGE SWEEP") == 0 ||
                 strcmp(c->keyword, "FATIGUE") == 0) && !in_passage) {
       return gdr_deck_error(deck, c->file, c->line, c->keyword,
                             "belongs inside a *PASSAGE step, after the *PASSAGE card");

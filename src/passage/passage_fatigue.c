@@ -351,7 +351,8 @@ double psg_fatigue_life(const psg_fatigue *fa, double damage)
 {
   double dl = damage;
   if (fa->life_years > 0.0 &&
-      gdr_fatigue_life_damage(damage, 1.0, fa->per_year, fa->life_years, &dl) != 0) {
+      gdr_fatigue_life_damage(damage, fa->crossings > 1 ? fa->crossings : 1.0, fa->per_year,
+                              fa->life_years, &dl) != 0) {
     return damage; /* the deck's values were checked; not reached */
   }
   return dl;

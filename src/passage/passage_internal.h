@@ -50,6 +50,8 @@ typedef struct psg_fatigue {
   int surf_mask;                 /* bit s: surface s (top, mid, bottom) of the set counted [-] */
   int nhot;                      /* rows of hotspots.csv [-] */
   double life_years, per_year;   /* DESIGN LIFE [year], LORRIES PER YEAR [1/year]; 0: none */
+  double crossings;              /* crossings the damage is summed over (a sweep's cases; 0 or
+                                    1: one), the life damage scaled by per_year x life / this */
 } psg_fatigue;
 
 typedef struct psg_road {
@@ -77,6 +79,30 @@ typedef struct psg_lane {
                               its centre line (or with two wheels, its first wheel) first stands
                               on the loaded elements and where it (its last wheel) leaves them [m] */
 } psg_lane;
+
+/* *PASSAGE SWEEP (sweep_deck.c): the crossings a sweep step runs on one set-up, every
+ * combination of the values of its lines (none: the *PASSAGE's own), road realisations fastest. */
+#define PSG_SWEEP_MAXVAL 64      /* values of one CLASS or LANE line [-] */
+#define PSG_SWEEP_MAXSPEED 256   /* speeds of one SPEED line [-] */
+#define PSG_SWEEP_MAXREAL 1024   /* REALISATIONS [-] */
+#define PSG_SWEEP_MAXCASES 10000 /* crossings of one sweep [-] */
+typedef struct psg_sweep {
+  int on;                              /* the step has a *PASSAGE SWEEP [-] */
+  int card;                            /* its card [-] */
+  int nspeed;                          /* SPEED values, 0: the traffic lines' own [-] */
+  double speed[PSG_SWEEP_MAXSPEED];    /* speed of every vehicle of a case [km/h] */
+  int nclass;                          /* CLASS values, 0: the step's ROAD= as given [-] */
+  char cls[PSG_SWEEP_MAXVAL];          /* 'A' ... 'H', or 'S' for SMOOTH [-] */
+  int nlane;                           /* LANE values, 0: the traffic lines' own [-] */
+  int lane[PSG_MAXTRAFFIC];            /* the lane (index into psg_spec.lane) of a case [-] */
+  int line_speed, line_lane;           /* data lines (deck line numbers; 0: none) [-] */
+  int file;                            /* the card's deck file [-] */
+  int nreal;                           /* REALISATIONS: seeds seed0, seed0 + 1, ... [-] */
+  unsigned long long seed0;            /* SEED, else the ROAD='s [-] */
+  double n1, n2;                       /* ISO band of a CLASS road: the ROAD='s, else the
+                                          *ROAD defaults [cycle/m] */
+  long ncase;                          /* crossings [-] */
+} psg_sweep;
 
 typedef struct psg_spec {
   int card;                        /* the *PASSAGE card [-] */
@@ -115,6 +141,7 @@ typedef struct psg_spec {
   psg_road road;                      /* [-] */
   int nmon;                           /* [-] */
   psg_monitor mon[PSG_MAXMON];        /* [-] */
+  psg_sweep sweep;                    /* *PASSAGE SWEEP (sweep.on = 0: none) [-] */
 } psg_spec;
 
 /* The wheel track the lanes are sampled for: TRACK with COUPLING=SHELL, else 0 (one contact on
@@ -143,6 +170,22 @@ int psg_excluded(const gdr_model *m, const psg_spec *sp, int e);
 /* One line per monitor: name, the element (surface) or node chosen, its place and, for a
  * monitor given by a point, the distance from it; each line indented by `indent` blanks. */
 void psg_describe_monitors(const gdr_model *m, const psg_spec *sp, int indent, FILE *o);
+
+/* The card of keyword kw (upper case) whose NAME= is name (any case), -1 if none. */
+int psg_find_card(const gdr_deck *d, const char *kw, const char *name);
+
+/* *PASSAGE SWEEP (sweep_deck.c): its parameter table; the sweep card `card` of the step into
+ * sp->sweep, its LANE values' lanes appended to sp->lane (before the lanes are checked: they are
+ * set up with the traffic's own); psg_sweep_case: case k of the sweep as a spec (a copy of base
+ * whose traffic takes the case's speed and lane and whose road is the case's; frames off), with
+ * its group (speed, class, lane: the cases that differ in the realisation only) and realisation.
+ * psg_sweep_check: every case's crossing checked as a *PASSAGE's own (errors at the sweep's
+ * lines). */
+extern const gdr_param_spec psg_sweep_params[];
+int psg_sweep_read(const gdr_deck *d, const gdr_model *m, int card, psg_spec *sp);
+void psg_sweep_case(const psg_spec *base, long k, psg_spec *cs, long *group, int *real);
+int psg_sweep_check(const gdr_deck *d, const psg_spec *sp,
+                    int (*check)(const gdr_deck *d, int file, int line, const psg_spec *cs));
 
 /* *LANE (lane_deck.c): the keyword's parameter table; the lane of *LANE card `card` into *ln
  * (its points in the order of travel: OFFSET= from the model's axis, or POINTS); every *LANE
@@ -219,6 +262,8 @@ typedef struct psg_result {
   double *cf;                        /* nt x ncontact: contact force of each axle [N] */
   double *cw;                        /* nt x ncontact: deflection the VBI sees under the axle
                                         (COUPLING=SHELL; NULL otherwise) [m] */
+  double min_force;                  /* smallest tyre force of any axle in the VBI run [N] */
+  int contact_lost;                  /* the VBI's contact losses (a tyre force reaching 0) [-] */
   /* summary */
   psg_extreme ex[PSG_NEXTREME];            /* in that order: ex[0] is the max of sigma_x */
   double w_mid_max, w_mid_static, t_w_mid; /* shell midspan deflection (down) [m], time [s] */
@@ -263,12 +308,42 @@ int psg_write_csv(const char *dir, const char *file, const char *header, int dig
  * file of a passage holds inf or nan. passage_output.c. */
 int psg_result_check(const gdr_model *m, const psg_result *r);
 
+/* One case of a sweep (passage_sweep.c): what sweep.csv and sweep_stats.csv hold of it. */
+typedef struct psg_case_row {
+  long group;                    /* cases of one speed, class and lane [-] */
+  int real;                      /* its road realisation [-] */
+  double speed_kmh;              /* [km/h] */
+  char road[GDR_NAME_LEN];       /* the road's name, or its ISO class [-] */
+  int random_road;               /* 1: seed is the realisation's [-] */
+  unsigned long long seed;       /* [-] */
+  int lane;                      /* index into psg_spec.lane of its first vehicle [-] */
+  double min_force;              /* smallest tyre force [N] */
+  int contact_lost;              /* contact losses [-] */
+  double daf_s;                  /* DAF of the peak sigma_x (summary.csv's) [-] */
+  psg_extreme ex[PSG_NEXTREME];  /* its extremes (it: the case's time index) */
+  double t_ex[PSG_NEXTREME];     /* time of each extreme on the case's time axis [s] */
+  double wall_s;                 /* wall time of the crossing [s] */
+} psg_case_row;
+
+/* A sweep's results: its cases' rows and DAFs (the envelope over the cases is psg_result's, its
+ * time indices the cases). */
+typedef struct psg_sweep_result {
+  long ncase;           /* [-] */
+  psg_case_row *row;    /* ncase [-] */
+  int ndaf;             /* DAFs of a case: monitors' quantities, then spans' [-] */
+  psg_daf *dafname;     /* ndaf: the first case's (names, quantities, units) [-] */
+  double *daf;          /* ncase x ndaf DAFs [-] */
+  double *dyn;          /* ncase x ndaf their dynamic maxima [Pa | m] */
+  double t_cases;       /* wall time of all crossings [s] */
+} psg_sweep_result;
+
 /* The results of one *PASSAGE step (passage.h): computed in passage.c, written and reported in
  * passage_output.c. */
 struct gdr_passage_step {
   const gdr_model *model; /* the model the step ran on; borrowed */
   psg_spec *sp;           /* the parsed step; owned */
-  psg_result r;           /* the computed passage; owned */
+  psg_result r;           /* the computed passage (a sweep: its envelope over the cases); owned */
+  psg_sweep_result *sw;   /* *PASSAGE SWEEP: its cases; NULL without; owned */
 };
 
 /* Centroid of element e: the mean of its four nodes [m]. */

@@ -15,6 +15,7 @@
 #include "girder/vtu.h"
 #include "passage_fatigue.h"
 #include "passage_internal.h"
+#include "passage_sweep.h"
 
 static const char *const surf_name[3] = {"top", "mid", "bottom"};
 /* the tensor components, then the von Mises stress (psg_extreme.comp) */
@@ -27,6 +28,7 @@ typedef struct out_ctx {
   const gdr_model *m;
   const psg_spec *sp;
   const psg_result *r;
+  int by_case; /* the envelope of a sweep: r's time axis holds the case numbers */
 } out_ctx;
 
 /* ------------------------------------------------------------------ VTU */
@@ -106,8 +108,9 @@ static int put_tensor(gdr_vtu *w, const psg_result *r, const char *name, const d
 
 /* The envelope arrays of surface s: max and min of sigma_x and tau_xz with their times, the von
  * Mises max and its time, the max and min tensors. a: work of 6 nelems doubles. */
-static int envelope_surface(gdr_vtu *w, const psg_result *r, int s, double *a)
+static int envelope_surface(gdr_vtu *w, const psg_result *r, int by_case, int s, double *a)
 {
+  const char *at = by_case ? "case" : "t";
   static const int comps[2] = {0, 5};
   const double *val[2] = {r->env_max, r->env_min};
   const int *step[2] = {r->env_imax, r->env_imin};
@@ -120,7 +123,7 @@ static int envelope_surface(gdr_vtu *w, const psg_result *r, int s, double *a)
       GDR_CALL(gdr_vtu_cell_data(w, name, 1, a));
     }
     for (int k = 0; k < 2; k++) {
-      snprintf(name, sizeof name, "%s_t%s_%s", comp_name[c], kind_name[k], surf_name[s]);
+      snprintf(name, sizeof name, "%s_%s%s_%s", comp_name[c], at, kind_name[k], surf_name[s]);
       gather_t(r, step[k], s, c, a);
       GDR_CALL(gdr_vtu_cell_data(w, name, 1, a));
     }
@@ -128,7 +131,7 @@ static int envelope_surface(gdr_vtu *w, const psg_result *r, int s, double *a)
   snprintf(name, sizeof name, "mises_max_%s", surf_name[s]);
   gather(r, r->mis_max, s, -1, a);
   GDR_CALL(gdr_vtu_cell_data(w, name, 1, a));
-  snprintf(name, sizeof name, "mises_tmax_%s", surf_name[s]);
+  snprintf(name, sizeof name, "mises_%smax_%s", at, surf_name[s]);
   gather_t(r, r->mis_imax, s, -1, a);
   GDR_CALL(gdr_vtu_cell_data(w, name, 1, a));
   for (int k = 0; k < 2; k++) {
@@ -150,10 +153,14 @@ static int write_envelope(const char *dir, const out_ctx *o, const mesh *g)
   GDR_CHECK_GOTO(rc, fail, a, GDR_ERR_NOMEM, "envelope: out of memory");
   /* the first entry that names an array gives its unit (the times before the stresses) */
   GDR_CALL_GOTO(rc, fail,
-                gdr_vtu_field_text(w, "units", "*_tmax_*, *_tmin_* [s]; sxx_*, sxz_*, mises_*, "
-                                               "stress_* [Pa]; element_id [-]"));
+                gdr_vtu_field_text(w, "units",
+                                   o->by_case ? "*_casemax_*, *_casemin_* [-] (the sweep's case, "
+                                                "from 1); sxx_*, sxz_*, mises_*, stress_* [Pa]; "
+                                                "element_id [-]"
+                                              : "*_tmax_*, *_tmin_* [s]; sxx_*, sxz_*, mises_*, "
+                                                "stress_* [Pa]; element_id [-]"));
   for (int s = 0; s < 3; s++) {
-    GDR_CALL_GOTO(rc, fail, envelope_surface(w, o->r, s, a));
+    GDR_CALL_GOTO(rc, fail, envelope_surface(w, o->r, o->by_case, s, a));
   }
   GDR_CALL_GOTO(rc, fail, gdr_vtu_cell_data_int(w, "element_id", 1, g->eid));
   free(a);
@@ -650,23 +657,39 @@ static int lane_rows(gdr_csv *w, const void *arg)
   return 0;
 }
 
+/* lanes.csv (*LANE paths) and monitor_points.csv */
+static int write_places(const char *dir, const out_ctx *o)
+{
+  if (o->sp->named_lanes) {
+    GDR_CALL(psg_write_csv(dir, "lanes.csv",
+                           "lane,direction,x_start_m,y_start_m,z_start_m,x_end_m,y_end_m,z_end_m,"
+                           "length_m",
+                           0, lane_rows, o));
+  }
+  GDR_CALL(psg_write_csv(dir, "monitor_points.csv",
+                         "monitor,kind,id,surface,x_m,y_m,z_m,given_x_m,given_y_m,given_z_m,"
+                         "distance_m",
+                         0, monitor_point_rows, o));
+  return 0;
+}
+
 int gdr_passage_step_write(const gdr_passage_step *s, const char *stepdir)
 {
   GDR_CHECK(s && stepdir, GDR_ERR_ARG, "gdr_passage_step_write: bad arguments");
-  const out_ctx o = {s->model, s->sp, &s->r};
+  const out_ctx o = {s->model, s->sp, &s->r, s->sw != NULL};
   mesh g;
   GDR_CALL(mesh_make(s->model, &g));
   int rc = 0;
   GDR_CALL_GOTO(rc, done, write_envelope(stepdir, &o, &g));
+  if (s->sw) { /* a sweep: its tables, the lanes, the monitors' places and the summed damage */
+    GDR_CALL_GOTO(rc, done, psg_sweep_write(stepdir, s->model, s->sp, &s->r, s->sw));
+    GDR_CALL_GOTO(rc, done, write_places(stepdir, &o));
+    GDR_CALL_GOTO(rc, done,
+                  psg_fatigue_write(stepdir, s->model, s->sp, &s->r, g.xyz, g.conn, g.eid));
+    goto done;
+  }
   GDR_CALL_GOTO(rc, done, write_frames(stepdir, &o, &g));
   GDR_CALL_GOTO(rc, done, write_monitors(stepdir, &o));
-  if (s->sp->named_lanes) {
-    GDR_CALL_GOTO(rc, done,
-                  psg_write_csv(stepdir, "lanes.csv",
-                                "lane,direction,x_start_m,y_start_m,z_start_m,x_end_m,y_end_m,"
-                                "z_end_m,length_m",
-                                0, lane_rows, &o));
-  }
   GDR_CALL_GOTO(rc, done,
                 psg_write_csv(stepdir, "extremes.csv",
                           "quantity,kind,value_pa,element,surface,t_s,x_front_m,x_m,y_m,z_m",
@@ -677,11 +700,7 @@ int gdr_passage_step_write(const gdr_passage_step *s, const char *stepdir)
                           "monitor,quantity,unit,max_dynamic,max_static,daf,t_max_dynamic_s",
                           0, daf_rows, &o));
   GDR_CALL_GOTO(rc, done, write_contacts(stepdir, &o));
-  GDR_CALL_GOTO(rc, done,
-                psg_write_csv(stepdir, "monitor_points.csv",
-                          "monitor,kind,id,surface,x_m,y_m,z_m,given_x_m,given_y_m,given_z_m,"
-                          "distance_m",
-                          0, monitor_point_rows, &o));
+  GDR_CALL_GOTO(rc, done, write_places(stepdir, &o));
   GDR_CALL_GOTO(rc, done,
                 psg_fatigue_write(stepdir, s->model, s->sp, &s->r, g.xyz, g.conn, g.eid));
 done:
@@ -723,10 +742,10 @@ static void report_settings(const psg_spec *sp, const psg_result *r, FILE *log)
   }
   fprintf(log,
           "  shell: %d modes, zeta %.3g, %s integration, static correction %s (%d fields, "
-          "%.1f %% of their nonzero rows stored at CORRECTION TOL %.0e), %d steps\n",
+          "%.1f %% of their nonzero rows stored at CORRECTION TOL %.0e), %d %s\n",
           r->nmodes, sp->zeta, sp->integration == PSG_EXACT ? "exact" : "Newmark",
           sp->correction ? "mode acceleration" : "none", r->nfield, 100.0 * r->corr_fill,
-          sp->corr_tol, r->nt);
+          sp->corr_tol, r->nt, sp->sweep.on ? "crossings" : "steps");
 }
 
 /* the midspan deflection of each span the model defines with its DAF (or why there is none), and
@@ -782,6 +801,11 @@ void gdr_passage_step_report(const gdr_passage_step *s, double t_write_s, FILE *
   const psg_result *r = &s->r;
   report_settings(sp, r, log);
   psg_describe_monitors(m, sp, 2, log);
+  if (s->sw) {
+    psg_sweep_report(m, sp, r, s->sw, log);
+    psg_fatigue_report(m, sp, r, log);
+    return;
+  }
   report_midspans(r, log);
   if (sp->ex_elset >= 0) {
     fprintf(log, "  extremes outside element set %s (%d of %d elements left out; envelope.vtu "

@@ -77,7 +77,27 @@ typedef struct work {
   capture cap;
   int clane[GDR_VBI_MAXCONTACT]; /* the lane of each contact */
   shell_basis sb;                /* COUPLING=SHELL: the modes and wheels under the axles */
+  gdr_beam beam;                 /* COUPLING=BEAM: the beam the VBI runs on */
+  double Lvbi;                   /* the longest lane: the VBI's span [m] */
 } work;
+
+/* A passage in two parts (passage.c), so that a sweep runs many crossings on one set-up.
+ * psg_setup: what does not depend on the vehicles' speeds, the road or the lane a crossing takes
+ * (of the lanes the spec holds): the lanes' loads, the wheels, the modal loads, the correction
+ * fields and their stresses, the modal stress fields, the beam; into w and r (the rows, the set-up
+ * times). psg_crossing: one crossing of sp's traffic on that set-up (the VBI, the modal
+ * histories, the envelope, the monitors and DAFs, the fatigue counts) into w and r; sp may differ
+ * from the set-up's spec in the traffic's speeds and lanes and in the road only.
+ * psg_crossing_free: what a crossing allocated in w and r, freed (the set-up kept) before the next
+ * one. psg_work_free: all of w. */
+int psg_setup(const gdr_model *m, int step, const psg_spec *sp, const gdr_modal_result *modes,
+              const gdr_factor_opts *so, work *w, psg_result *r);
+int psg_crossing(const gdr_model *m, const psg_spec *sp, const gdr_modal_result *modes, work *w,
+                 psg_result *r);
+void psg_crossing_free(work *w, psg_result *r);
+/* The extremes of r's envelope outside the EXTREMES EXCLUDE set (r->ex) and its DAFs. */
+void psg_summarise(const gdr_model *m, const psg_spec *sp, psg_result *r);
+void psg_work_free(work *w);
 
 typedef struct mon_map {
   int row; /* first row of the monitored element surface (element monitors) */

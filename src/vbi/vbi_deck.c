@@ -1467,17 +1467,17 @@ static int sweep_run_cases(const gdr_deck *d, const gdr_deck_card *c, sweep *sw,
 }
 
 /* the values after the first field of dl, each against f: 1 ... MAX_SWEEP_VALUES of them */
-static int sweep_values(const gdr_deck *d, const gdr_deck_card *c, const gdr_deck_line *dl,
-                        const gdr_param_spec *f, gdr_param_value *v, int *n)
+int gdr_sweep_line_values(const gdr_deck *d, const gdr_deck_card *c, const gdr_deck_line *dl,
+                          const gdr_param_spec *f, int max, gdr_param_value *v, int *n)
 {
   *n = dl->nfields - 1;
   if (*n < 1) {
     return gdr_deck_error(d, dl->file, dl->line, c->keyword, "%s: expected values",
                           dl->field[0]);
   }
-  if (*n > MAX_SWEEP_VALUES) {
+  if (*n > max) {
     return gdr_deck_error(d, dl->file, dl->line, c->keyword, "%s: at most %d values, got %d",
-                          dl->field[0], MAX_SWEEP_VALUES, *n);
+                          dl->field[0], max, *n);
   }
   for (int k = 0; k < *n; k++) {
     GDR_CALL(gdr_field_read(d, c, dl, k + 1, f, &v[k]));
@@ -1485,9 +1485,8 @@ static int sweep_values(const gdr_deck *d, const gdr_deck_card *c, const gdr_dec
   return 0;
 }
 
-/* SPEED, from, to, step [km/h] (or one speed) */
-static int sweep_speeds(const gdr_deck *d, const gdr_deck_card *c, const gdr_deck_line *dl,
-                        const gdr_param_value *pv, int n, sweep *sw)
+int gdr_sweep_speeds(const gdr_deck *d, const gdr_deck_card *c, const gdr_deck_line *dl,
+                     const gdr_param_value *pv, int n, int max, double *speed, int *count)
 {
   if (n != 3 && n != 1) {
     return gdr_deck_error(d, dl->file, dl->line, c->keyword,
@@ -1502,14 +1501,14 @@ static int sweep_speeds(const gdr_deck *d, const gdr_deck_card *c, const gdr_dec
     return gdr_deck_error(d, dl->file, dl->line, c->keyword,
                           "SPEED: expected from <= to, got %g, %g km/h", v[0], v[1]);
   }
-  sw->nspeed = 0;
+  *count = 0;
   for (double s = v[0]; s <= v[1] + 1e-9 * v[1]; s += v[2]) {
-    if (sw->nspeed >= MAX_SWEEP_SPEEDS) {
+    if (*count >= max) {
       return gdr_deck_error(d, dl->file, dl->line, c->keyword,
                             "SPEED: %g ... %g km/h in steps of %g km/h: more than %d speeds",
-                            v[0], v[1], v[2], MAX_SWEEP_SPEEDS);
+                            v[0], v[1], v[2], max);
     }
-    sw->speed[sw->nspeed++] = s;
+    speed[(*count)++] = s;
   }
   return 0;
 }
@@ -1528,12 +1527,12 @@ static int sweep_line(const gdr_deck *d, const gdr_deck_card *c, const gdr_deck_
   }
   seen[q] = dl->line;
   int n = 0;
-  GDR_CALL(sweep_values(d, c, dl, &s_values[q], v, &n));
+  GDR_CALL(gdr_sweep_line_values(d, c, dl, &s_values[q], MAX_SWEEP_VALUES, v, &n));
   double *dst[] = {[SW_MASS] = sw->mass, [SW_DAMPING] = sw->damp, [SW_HEADWAY] = sw->head};
   int *cnt[] = {[SW_MASS] = &sw->nmass, [SW_DAMPING] = &sw->ndamp, [SW_HEADWAY] = &sw->nhead};
   switch (q) {
   case SW_SPEED:
-    return sweep_speeds(d, c, dl, v, n, sw);
+    return gdr_sweep_speeds(d, c, dl, v, n, MAX_SWEEP_SPEEDS, sw->speed, &sw->nspeed);
   case SW_CLASS:
     for (int k = 0; k < n; k++) {
       sw->cls[k] = v[k].integer < 8 ? (char)('A' + v[k].integer) : 'S'; /* 'S': SMOOTH */

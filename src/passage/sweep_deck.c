@@ -1,0 +1,254 @@
+/* sweep_deck.c — reads *PASSAGE SWEEP, the crossings a passage step runs on one set-up
+ * (docs/passage.md, "Sweeps"): every combination of its SPEED, CLASS and LANE values over
+ * REALISATIONS road realisations, and each case as the spec of one crossing. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "girder/error.h"
+#include "girder/params.h"
+#include "girder/road.h"
+#include "girder/vbi_deck.h"
+#include "girder/vehicle.h"
+#include "passage_internal.h"
+
+#define STR_(x) #x
+#define STR(x) STR_(x)
+
+const gdr_param_spec psg_sweep_params[] = {
+    {"REALISATIONS", GDR_PK_INT, 0, 1, PSG_SWEEP_MAXREAL, NULL, "-", "1",
+     "road realisations per group (speed, class, lane): realisation r uses seed SEED + r; more "
+     "than one needs a random road (a CLASS line or an ISO ROAD=)"},
+    {"SEED", GDR_PK_REAL, 0, 0, 9007199254740992.0, NULL, "-", "the ROAD='s SEED, else 1",
+     "whole number: the seed of realisation 0"},
+    {NULL, 0, 0, 0, 0, NULL, NULL, NULL, NULL},
+};
+
+/* the first field of a data line and the values after it */
+enum { SL_SPEED, SL_CLASS, SL_LANE };
+static const gdr_param_spec f_key = {"quantity", GDR_PK_WORD, 0, 1, 0, "SPEED|CLASS|LANE", NULL,
+                                     NULL, "what the line sweeps"};
+static const gdr_param_spec f_values[] = {
+    [SL_SPEED] = {"speed", GDR_PK_REAL, GDR_PF_GT_MIN, 0, 1000, NULL, "km/h", NULL,
+                  "speeds: from, to, step or one"},
+    [SL_CLASS] = {"class", GDR_PK_WORD, 0, 1, 0, "A|B|C|D|E|F|G|H|SMOOTH", NULL, NULL,
+                  "ISO 8608 classes or SMOOTH"},
+    [SL_LANE] = {"lane", GDR_PK_NAME, 0, 1, 0, NULL, NULL, NULL, "a *LANE"},
+};
+
+/* the lane named `name` in sp->lane, appended (read from its *LANE card) when new */
+static int sweep_lane(const gdr_deck *d, const gdr_model *m, const gdr_deck_card *c,
+                      const gdr_deck_line *dl, const char *name, psg_spec *sp, int *l)
+{
+  char up[GDR_NAME_LEN];
+  gdr_deck_upper_copy(up, sizeof up, name);
+  for (*l = 0; *l < sp->nlanes; (*l)++) {
+    if (strcmp(sp->lane[*l].name, up) == 0) {
+      return 0;
+    }
+  }
+  int lc = psg_find_card(d, "LANE", name);
+  if (lc < 0) {
+    return gdr_deck_error(d, dl->file, dl->line, c->keyword, "LANE: no *LANE named %s", name);
+  }
+  if (sp->nlanes >= PSG_MAXTRAFFIC) {
+    return gdr_deck_error(d, dl->file, dl->line, c->keyword,
+                          "LANE: more than %d lanes in the step with the traffic's own",
+                          PSG_MAXTRAFFIC);
+  }
+  GDR_CALL(psg_lane_read(d, m, lc, &sp->lane[sp->nlanes]));
+  *l = sp->nlanes++;
+  return 0;
+}
+
+/* one data line; seen[]: the line of each quantity so far (0: none) */
+static int sweep_line(const gdr_deck *d, const gdr_model *m, const gdr_deck_card *c,
+                      const gdr_deck_line *dl, int *seen, psg_spec *sp)
+{
+  psg_sweep *sw = &sp->sweep;
+  gdr_param_value key, v[PSG_SWEEP_MAXVAL];
+  GDR_CALL(gdr_fields_check(d, c, dl, 1, -1));
+  GDR_CALL(gdr_field_read(d, c, dl, 0, &f_key, &key));
+  const int q = key.integer;
+  if (seen[q]) {
+    return gdr_deck_error(d, dl->file, dl->line, c->keyword,
+                          "a second %s line (the first: line %d)", dl->field[0], seen[q]);
+  }
+  seen[q] = dl->line;
+  int n = 0;
+  GDR_CALL(gdr_sweep_line_values(d, c, dl, &f_values[q], q == SL_LANE ? PSG_MAXTRAFFIC :
+                                 PSG_SWEEP_MAXVAL, v, &n));
+  if (q == SL_SPEED) {
+    sw->line_speed = dl->line;
+    return gdr_sweep_speeds(d, c, dl, v, n, PSG_SWEEP_MAXSPEED, sw->speed, &sw->nspeed);
+  }
+  if (q == SL_CLASS) {
+    for (int k = 0; k < n; k++) {
+      sw->cls[k] = v[k].integer < 8 ? (char)('A' + v[k].integer) : 'S';
+    }
+    sw->nclass = n;
+    return 0;
+  }
+  if (!sp->named_lanes) {
+    return gdr_deck_error(d, dl->file, dl->line, c->keyword,
+                          "LANE: the traffic of the *PASSAGE drives on lanes by their centre y; "
+                          "a LANE line takes *LANE names, and so must the traffic lines");
+  }
+  sw->line_lane = dl->line;
+  for (int k = 0; k < n; k++) {
+    GDR_CALL(sweep_lane(d, m, c, dl, v[k].text, sp, &sw->lane[k]));
+    for (int j = 0; j < k; j++) {
+      if (sw->lane[j] == sw->lane[k]) {
+        return gdr_deck_error(d, dl->file, dl->line, c->keyword, "LANE: %s given twice",
+                              v[k].text);
+      }
+    }
+  }
+  sw->nlane = n;
+  return 0;
+}
+
+/* the road the cases take: a CLASS line needs an ISO road or none, REALISATIONS a random one */
+static int sweep_road(const gdr_deck *d, const gdr_deck_card *c, const gdr_param_value *v,
+                      psg_spec *sp)
+{
+  psg_sweep *sw = &sp->sweep;
+  const int iso = sp->has_road && sp->road.type == GDR_ROAD_ISO;
+  if (sw->nclass > 0 && sp->has_road && !iso && sp->road.type != GDR_ROAD_SMOOTH) {
+    return gdr_deck_error(d, c->file, c->line, c->keyword,
+                          "a CLASS line gives ISO 8608 roads, and the *PASSAGE's ROAD=%s is not "
+                          "one (TYPE=SINE or PROFILE=): leave out ROAD= or the CLASS line",
+                          sp->road.name);
+  }
+  int random = iso && sw->nclass == 0;
+  for (int k = 0; k < sw->nclass; k++) {
+    random = random || sw->cls[k] != 'S';
+  }
+  if (sw->nreal > 1 && !random) {
+    return gdr_deck_error(d, c->file, c->line, c->keyword,
+                          "REALISATIONS=%d: the road of every case is %s, the same each time: "
+                          "give a CLASS line or an ISO ROAD=",
+                          sw->nreal, sp->has_road ? "deterministic" : "smooth");
+  }
+  double seed = iso ? (double)sp->road.seed : 1.0;
+  if (v[1].given) {
+    seed = v[1].real;
+    if (seed != floor(seed)) {
+      return gdr_deck_error(d, c->file, c->line, c->keyword, "SEED=%s: a whole number",
+                            v[1].text);
+    }
+  }
+  sw->seed0 = (unsigned long long)seed;
+  sw->n1 = iso ? sp->road.n1 : 0.01; /* the *ROAD defaults (ISO 8608 band) */
+  sw->n2 = iso ? sp->road.n2 : 10.0;
+  return 0;
+}
+
+int psg_sweep_read(const gdr_deck *d, const gdr_model *m, int card, psg_spec *sp)
+{
+  const gdr_deck_card *c = &d->cards[card];
+  psg_sweep *sw = &sp->sweep;
+  memset(sw, 0, sizeof *sw);
+  sw->on = 1;
+  sw->card = card;
+  sw->file = c->file;
+  gdr_param_value v[2];
+  GDR_CALL(gdr_params_read(d, c, psg_sweep_params, v));
+  sw->nreal = v[0].given ? v[0].integer : 1;
+  if (c->ndata < 1) {
+    return gdr_deck_error(d, c->file, c->line, c->keyword,
+                          "expected data lines: SPEED, from, to, step [km/h] (or speeds), CLASS, "
+                          "classes, LANE, lanes (one line each)");
+  }
+  int seen[3] = {0, 0, 0};
+  for (int i = 0; i < c->ndata; i++) {
+    GDR_CALL(sweep_line(d, m, c, &c->data[i], seen, sp));
+  }
+  GDR_CALL(sweep_road(d, c, v, sp));
+  double n = (double)(sw->nspeed > 0 ? sw->nspeed : 1) * (sw->nclass > 0 ? sw->nclass : 1) *
+             (sw->nlane > 0 ? sw->nlane : 1) * sw->nreal;
+  if (n > PSG_SWEEP_MAXCASES) {
+    return gdr_deck_error(d, c->file, c->line, c->keyword, "%.0f crossings; at most %d", n,
+                          PSG_SWEEP_MAXCASES);
+  }
+  sw->ncase = (long)n;
+  return 0;
+}
+
+/* case k's indices: speed (slowest), class, lane, realisation (fastest) */
+static void case_index(const psg_sweep *sw, long k, int *is, int *ic, int *il, int *ir)
+{
+  const int ns = sw->nspeed > 0 ? sw->nspeed : 1, nc = sw->nclass > 0 ? sw->nclass : 1;
+  const int nl = sw->nlane > 0 ? sw->nlane : 1;
+  *ir = (int)(k % sw->nreal);
+  k /= sw->nreal;
+  *il = (int)(k % nl);
+  k /= nl;
+  *ic = (int)(k % nc);
+  *is = (int)(k / nc % ns);
+}
+
+void psg_sweep_case(const psg_spec *base, long k, psg_spec *cs, long *group, int *real)
+{
+  const psg_sweep *sw = &base->sweep;
+  int is, ic, il, ir;
+  case_index(sw, k, &is, &ic, &il, &ir);
+  *cs = *base;
+  cs->out_interval = 0.0;
+  for (int i = 0; i < cs->ntraffic; i++) {
+    cs->tr[i].vehicle = &cs->veh[i];
+    if (sw->nspeed > 0) {
+      cs->tr[i].speed = sw->speed[is] / GDR_KMH;
+    }
+    if (sw->nlane > 0) {
+      cs->lane_of[i] = sw->lane[il];
+    }
+  }
+  if (sw->nclass > 0) {
+    psg_road *r = &cs->road;
+    cs->has_road = 1;
+    memset(r, 0, sizeof *r);
+    if (sw->cls[ic] == 'S') {
+      snprintf(r->name, sizeof r->name, "SMOOTH");
+      r->type = GDR_ROAD_SMOOTH;
+    } else {
+      snprintf(r->name, sizeof r->name, "ISO_%c", sw->cls[ic]);
+      r->type = GDR_ROAD_ISO;
+      r->cls = sw->cls[ic];
+      r->gd0 = gdr_iso_class_gd0(r->cls);
+      r->n1 = sw->n1;
+      r->n2 = sw->n2;
+    }
+  }
+  if (cs->has_road && cs->road.type == GDR_ROAD_ISO) {
+    cs->road.seed = sw->seed0 + (unsigned long long)ir;
+  }
+  *group = k / sw->nreal;
+  *real = ir;
+}
+
+int psg_sweep_check(const gdr_deck *d, const psg_spec *sp,
+                    int (*check)(const gdr_deck *d, int file, int line, const psg_spec *cs))
+{
+  const psg_sweep *sw = &sp->sweep;
+  const int line = sw->line_speed ? sw->line_speed
+                                  : (sw->line_lane ? sw->line_lane : d->cards[sw->card].line);
+  psg_spec *cs = malloc(sizeof *cs);
+  GDR_CHECK(cs, GDR_ERR_NOMEM, "*PASSAGE SWEEP: out of memory");
+  int rc = 0;
+  const long per_speed = sw->ncase / (sw->nspeed > 0 ? sw->nspeed : 1);
+  const long per_lane = sw->nreal;
+  for (long k = 0; k < sw->ncase && rc == 0; k += per_lane) {
+    long g;
+    int r;
+    /* the interval depends on the speed and the lane only: one class each */
+    if (sw->nclass > 1 && (k % per_speed) >= per_speed / sw->nclass) {
+      continue;
+    }
+    psg_sweep_case(sp, k, cs, &g, &r);
+    rc = check(d, sw->file, line, cs);
+  }
+  free(cs);
+  return rc;
+}

@@ -36,6 +36,23 @@ const char *tu_scratch_dir(const char *tag)
   return tu_keep(strdup(d));
 }
 
+char *tu_read_file(const char *path, long *n)
+{
+  FILE *f = fopen(path, "rb");
+  ck_assert_msg(f != NULL, "cannot open %s", path);
+  fseek(f, 0, SEEK_END);
+  long len = ftell(f);
+  fseek(f, 0, SEEK_SET);
+  char *s = malloc((size_t)len + 1);
+  ck_assert_msg(s && fread(s, 1, (size_t)len, f) == (size_t)len, "cannot read %s", path);
+  s[len] = '\0';
+  fclose(f);
+  if (n) {
+    *n = len;
+  }
+  return s;
+}
+
 int tu_write_file(const char *path, const char *text)
 {
   FILE *f = fopen(path, "w");

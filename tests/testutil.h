@@ -18,6 +18,9 @@ const char *tu_scratch_dir(const char *tag);
 
 /* Write text to path (overwrites). Returns 0 on success. */
 int tu_write_file(const char *path, const char *text);
+/* The whole file at path, NUL-terminated (malloc'd; asserts it reads); *n its length (n may be
+ * NULL). */
+char *tu_read_file(const char *path, long *n);
 
 /* Run "girder <args>" with stdout+stderr captured into *output (malloc'd, caller frees);
  * returns the exit status (or -1 if the process did not exit normally). */

@@ -4,6 +4,7 @@
 usage:
   vtu_check.py FILE.vtu [--expect EXPECT.json] [--csv-dir DIR] [--tol REL]
   vtu_check.py ENVELOPE.vtu --extremes EXTREMES.csv [--exclude ID,ID,...] [--tol REL]
+  vtu_check.py SWEEP.vtu --envelope-of CASE1.vtu,CASE2.vtu,... [--tol REL]
   vtu_check.py FILE.pvd [--count N]
 
 Always: the file parses without any VTK error or warning, and every cell is a VTK_QUAD (9)
@@ -19,6 +20,12 @@ with 4 points.
   tensor component, the von Mises max) is the extreme of that array over all surfaces and all
   elements except those of --exclude (deck ids), and names an element outside them whose
   value at that surface it is (--tol, default 1e-8: the CSV's printed precision).
+--envelope-of: a sweep's envelope.vtu against the envelopes of its cases, each run alone, in
+  case order: every max array (sxx_max_*, sxz_max_*, mises_max_*, stress_max_*) is the largest
+  value over the cases, every min array the smallest, and each *_casemax_* / *_casemin_* names
+  a case (from 1) whose own envelope has that extreme (--tol, default 1e-9 of the array's
+  largest magnitude: the cases alone solve their correction fields with fewer right-hand
+  sides, which rounds differently).
 For a .pvd: the collection is well-formed XML and every listed file reads as above.
 Exits 0 when everything matches; otherwise prints each mismatch and exits 1 (2 on usage).
 Needs Debian's python3-vtk9 (installed for /usr/bin/python3).
@@ -298,6 +305,47 @@ def check_extremes(grid, path, exclude, chk, tol):
         chk.fail(f"{path}: rows {sorted(seen)}, expected {sorted(want)}")
 
 
+def check_envelope_of(grid, files, chk, tol):
+    cd = data_arrays(grid.GetCellData())
+    cases = []
+    for f in files:
+        g = read_vtu(f, chk)
+        if g is None:
+            return
+        cases.append(data_arrays(g.GetCellData()))
+    for s in SURFACES:
+        for name, kind in [(f"{c}_{k}_{s}", k) for c in ("sxx", "sxz") for k in ("max", "min")] + \
+                [(f"mises_max_{s}", "max"), (f"stress_max_{s}", "max"), (f"stress_min_{s}", "min")]:
+            if name not in cd or any(name not in c for c in cases):
+                chk.fail(f"{name}: missing")
+                continue
+            got = tuples(cd[name])
+            per = [tuples(c[name]) for c in cases]
+            scale = max(abs(v) for t in got for v in t) or 1.0
+            pick = max if kind == "max" else min
+            case_name = name.replace(f"_{kind}_", f"_case{kind}_")
+            which = [int(v[0]) for v in tuples(cd[case_name])] if case_name in cd else None
+            bad = 0
+            for e, t in enumerate(got):
+                for k, v in enumerate(t):
+                    want = pick(p[e][k] for p in per)
+                    if abs(v - want) > tol * scale:
+                        chk.fail(f"{name}[{e}][{k}]: {v!r}, the cases' {kind} {want!r}")
+                        bad += 1
+                    if which is not None and not 1 <= which[e] <= len(per):
+                        chk.fail(f"{case_name}[{e}]: case {which[e]} of {len(per)}")
+                        bad += 1
+                    elif which is not None and abs(per[which[e] - 1][e][k] - v) > tol * scale:
+                        chk.fail(f"{case_name}[{e}]: case {which[e]} has {per[which[e] - 1][e][k]!r}, "
+                                 f"the sweep {v!r}")
+                        bad += 1
+                    if bad >= 5:
+                        chk.fail(f"{name}: further mismatches not shown")
+                        break
+                if bad >= 5:
+                    break
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0],
         epilog="Runs with Debian's python3 by its shebang (tools/vtu_check.py ...); needs Debian's python3-vtk9.")
@@ -308,6 +356,7 @@ def main():
     ap.add_argument("--count", type=int)
     ap.add_argument("--extremes")
     ap.add_argument("--exclude", default="")
+    ap.add_argument("--envelope-of")
     a = ap.parse_args()
     chk = Checker()
     if a.file.endswith(".pvd"):
@@ -323,6 +372,9 @@ def main():
             if a.extremes:
                 exclude = {int(v) for v in a.exclude.split(",") if v.strip()}
                 check_extremes(grid, a.extremes, exclude, chk, a.tol if a.tol is not None else 1e-8)
+            if a.envelope_of:
+                check_envelope_of(grid, a.envelope_of.split(","), chk,
+                                  a.tol if a.tol is not None else 1e-9)
     for e in chk.errors:
         print(f"vtu_check: {e}", file=sys.stderr)
     if chk.errors:

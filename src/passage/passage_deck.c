@@ -815,32 +815,41 @@ static int vbi_interval(const gdr_vbi_traffic *tr, int n, double L, double free_
 
 /* Each vehicle leaves the span, no faster than the speed limit, after enough steps to be seen
  * crossing it. */
+/* Where a check's error is reported: NULL, at the *PASSAGE's own lines; else at this line, as
+ * this keyword's, the message after `what` (a sweep's case). */
+typedef struct check_at {
+  int file, line;
+  const char *kw;
+  char what[GDR_NAME_LEN + 64];
+} check_at;
+
 static int check_crossings(const gdr_deck *d, const gdr_deck_card *c, const psg_spec *sp,
-                           int file, int line)
+                           const check_at *at)
 {
+  const char *kw = at ? at->kw : c->keyword, *pre = at ? at->what : "";
   for (int i = 0; i < sp->ntraffic; i++) {
-    const int f = line > 0 ? file : c->data[i].file, ln = line > 0 ? line : c->data[i].line;
+    const int f = at ? at->file : c->data[i].file, ln = at ? at->line : c->data[i].line;
     const gdr_vbi_traffic *tr = &sp->tr[i];
     double L = vbi_span(sp, i);
     double ta, tb;
     if (vbi_interval(tr, 1, L, 0.0, 0.0, &ta, &tb) < 0) {
-      return gdr_deck_error(d, f, ln, c->keyword,
-                            "vehicle %s stops before leaving the %.4g m span (%g km/h, "
-                            "acceleration %g m/s2)",
+      return gdr_deck_error(d, f, ln, kw,
+                            "%svehicle %s stops before leaving the %.4g m span (%g km/h, "
+                            "acceleration %g m/s2)", pre,
                             tr->vehicle->name, L, tr->speed * GDR_KMH, tr->accel);
     }
     double cross = tb - ta, v_exit = tr->speed + tr->accel * cross;
     if (v_exit * GDR_KMH > GDR_PASSAGE_MAX_SPEED_KMH) {
-      return gdr_deck_error(d, f, ln, c->keyword,
-                            "vehicle %s leaves the span at %.4g km/h (acceleration %g m/s2); at "
-                            "most %d km/h",
+      return gdr_deck_error(d, f, ln, kw,
+                            "%svehicle %s leaves the span at %.4g km/h (acceleration %g m/s2); at "
+                            "most %d km/h", pre,
                             tr->vehicle->name, v_exit * GDR_KMH, tr->accel,
                             GDR_PASSAGE_MAX_SPEED_KMH);
     }
     if (cross < GDR_PASSAGE_MIN_CROSSING_STEPS * sp->dt) {
-      return gdr_deck_error(d, f, ln, c->keyword,
-                            "vehicle %s crosses the span in %.4g s, fewer than %d time steps of "
-                            "DT=%g s",
+      return gdr_deck_error(d, f, ln, kw,
+                            "%svehicle %s crosses the span in %.4g s, fewer than %d time steps of "
+                            "DT=%g s", pre,
                             tr->vehicle->name, cross, GDR_PASSAGE_MIN_CROSSING_STEPS, sp->dt);
     }
   }
@@ -849,10 +858,11 @@ static int check_crossings(const gdr_deck *d, const gdr_deck_card *c, const psg_
 
 /* The time steps of the whole VBI run (approach, crossing, FREE) and the frames of the passage
  * (from the first vehicle's entry on) within their limits: both are computed and stored. */
-static int check_steps(const gdr_deck *d, const gdr_deck_card *c, const psg_spec *sp, int file,
-                       int line)
+static int check_steps(const gdr_deck *d, const gdr_deck_card *c, const psg_spec *sp,
+                       const check_at *at)
 {
-  const int f = line > 0 ? file : c->file, ln = line > 0 ? line : c->line;
+  const int f = at ? at->file : c->file, ln = at ? at->line : c->line;
+  const char *kw = at ? at->kw : c->keyword, *pre = at ? at->what : "";
   double L = vbi_span(sp, -1);
   double ta = 0.0, tb = HUGE_VAL, entry = HUGE_VAL;
   if (vbi_interval(sp->tr, sp->ntraffic, L, sp->free_time, sp->approach, &ta, &tb) < 0) {
@@ -861,9 +871,9 @@ static int check_steps(const gdr_deck *d, const gdr_deck_card *c, const psg_spec
   }
   double steps = (tb - ta) / sp->dt;
   if (!(steps <= GDR_PASSAGE_MAX_STEPS)) {
-    return gdr_deck_error(d, f, ln, c->keyword,
-                          "DT=%g s: the passage (%.4g s with the approach and FREE) takes %.4g "
-                          "time steps; at most %d",
+    return gdr_deck_error(d, f, ln, kw,
+                          "%sDT=%g s: the passage (%.4g s with the approach and FREE) takes %.4g "
+                          "time steps; at most %d", pre,
                           sp->dt, tb - ta, steps, GDR_PASSAGE_MAX_STEPS);
   }
   for (int i = 0; i < sp->ntraffic; i++) {
@@ -873,21 +883,24 @@ static int check_steps(const gdr_deck *d, const gdr_deck_card *c, const psg_spec
     double every = floor(sp->out_interval / sp->dt + 0.5);
     double frames = floor((tb - entry) / sp->dt + 2.0) / every + 1.0;
     if (frames > GDR_PASSAGE_MAX_FRAMES) {
-      return gdr_deck_error(d, f, ln, c->keyword,
-                            "OUTPUT INTERVAL=%g s gives %.0f frames over the %.4g s of the "
-                            "passage; at most %d",
+      return gdr_deck_error(d, f, ln, kw,
+                            "%sOUTPUT INTERVAL=%g s gives %.0f frames over the %.4g s of the "
+                            "passage; at most %d", pre,
                             sp->out_interval, floor(frames), tb - entry, GDR_PASSAGE_MAX_FRAMES);
     }
   }
   return 0;
 }
 
-/* a sweep case's crossing and steps, as a *PASSAGE's own (psg_sweep_check) */
+/* a sweep case's crossing and steps, as a *PASSAGE's own (psg_sweep_check), at the sweep's line */
 static int check_case(const gdr_deck *d, int file, int line, const psg_spec *cs)
 {
   const gdr_deck_card *c = &d->cards[cs->card];
-  GDR_CALL(check_crossings(d, c, cs, file, line));
-  GDR_CALL(check_steps(d, c, cs, file, line));
+  check_at at = {file, line, "PASSAGE SWEEP", ""};
+  snprintf(at.what, sizeof at.what, "the case at %g km/h on lane %s: ",
+           cs->tr[0].speed * GDR_KMH, cs->lane[cs->lane_of[0]].name);
+  GDR_CALL(check_crossings(d, c, cs, &at));
+  GDR_CALL(check_steps(d, c, cs, &at));
   return 0;
 }
 
@@ -1165,8 +1178,8 @@ int psg_parse(const gdr_deck *d, const gdr_model *m, int step, psg_spec *sp)
                           "of any bridge",
                           why);
   }
-  GDR_CALL(check_crossings(d, c, sp, 0, 0));
-  GDR_CALL(check_steps(d, c, sp, 0, 0));
+  GDR_CALL(check_crossings(d, c, sp, NULL));
+  GDR_CALL(check_steps(d, c, sp, NULL));
   if (sp->sweep.on) {
     GDR_CALL(psg_sweep_check(d, sp, check_case));
   }

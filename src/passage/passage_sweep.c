@@ -42,8 +42,8 @@ typedef struct sweep_env {
 
 static void env_free(sweep_env *e)
 {
-  void *a[] = {e->mx, e->mn, e->mis_mx, e->mis_mn, e->imx, e->imn, e->mis_imx, e->mis_imn,
-               e->fat_elem, e->fat_surf, e->fat_damage, e->fat_cycles};
+  void *a[] = {e->mx,      e->mn,      e->mis_mx,   e->mis_mn,   e->imx,        e->imn,
+               e->mis_imx, e->mis_imn, e->fat_elem, e->fat_surf, e->fat_damage, e->fat_cycles};
   for (size_t i = 0; i < sizeof a / sizeof a[0]; i++) {
     free(a[i]);
   }
@@ -248,8 +248,8 @@ static int sweep_case_run(const gdr_model *m, const psg_spec *sp, const gdr_moda
   return 0;
 }
 
-int psg_sweep_run(const gdr_model *m, const psg_spec *sp, const gdr_modal_result *modes,
-                  work *w, psg_result *r, psg_sweep_result **out)
+int psg_sweep_run(const gdr_model *m, const psg_spec *sp, const gdr_modal_result *modes, work *w,
+                  psg_result *r, psg_sweep_result **out)
 {
   *out = NULL;
   const long ncase = sp->sweep.ncase;
@@ -270,7 +270,8 @@ int psg_sweep_run(const gdr_model *m, const psg_spec *sp, const gdr_modal_result
   for (long k = 0; k < ncase && rc == 0; k++) {
     rc = sweep_case_run(m, sp, modes, k, cs, w, r, &e, sw);
     if (rc < 0) {
-      gdr_error_push(rc, __func__, __FILE__, __LINE__, "*PASSAGE SWEEP: case %ld of %ld (%.4g "
+      gdr_error_push(rc, __func__, __FILE__, __LINE__,
+                     "*PASSAGE SWEEP: case %ld of %ld (%.4g "
                      "km/h, road %s, seed %llu)",
                      k + 1, ncase, cs->tr[0].speed * GDR_KMH,
                      cs->has_road ? cs->road.name : "SMOOTH", cs->road.seed);

@@ -11,8 +11,8 @@
 /* Every case of sp->sweep crossed on the set-up in w and r (psg_setup done), in case order:
  * *out their rows; r then holds the envelope over the cases (time indices: the cases) and, with
  * *FATIGUE, the damage and cycles summed over them. An error names the case. */
-int psg_sweep_run(const gdr_model *m, const psg_spec *sp, const gdr_modal_result *modes,
-                  work *w, psg_result *r, psg_sweep_result **out);
+int psg_sweep_run(const gdr_model *m, const psg_spec *sp, const gdr_modal_result *modes, work *w,
+                  psg_result *r, psg_sweep_result **out);
 void psg_sweep_result_free(psg_sweep_result **sw);
 
 /* sweep.csv, sweep_stats.csv and extremes.csv (the extremes over the cases) into dir. */

@@ -27,8 +27,8 @@ const gdr_param_spec psg_sweep_params[] = {
 
 /* the first field of a data line and the values after it */
 enum { SL_SPEED, SL_CLASS, SL_LANE };
-static const gdr_param_spec f_key = {"quantity", GDR_PK_WORD, 0, 1, 0, "SPEED|CLASS|LANE", NULL,
-                                     NULL, "what the line sweeps"};
+static const gdr_param_spec f_key = {
+    "quantity", GDR_PK_WORD, 0, 1, 0, "SPEED|CLASS|LANE", NULL, NULL, "what the line sweeps"};
 static const gdr_param_spec f_values[] = {
     [SL_SPEED] = {"speed", GDR_PK_REAL, GDR_PF_GT_MIN, 0, 1000, NULL, "km/h", NULL,
                   "speeds: from, to, step or one"},
@@ -77,8 +77,8 @@ static int sweep_line(const gdr_deck *d, const gdr_model *m, const gdr_deck_card
   }
   seen[q] = dl->line;
   int n = 0;
-  GDR_CALL(gdr_sweep_line_values(d, c, dl, &f_values[q], q == SL_LANE ? PSG_MAXTRAFFIC :
-                                 PSG_SWEEP_MAXVAL, v, &n));
+  GDR_CALL(gdr_sweep_line_values(d, c, dl, &f_values[q],
+                                 q == SL_LANE ? PSG_MAXTRAFFIC : PSG_SWEEP_MAXVAL, v, &n));
   if (q == SL_SPEED) {
     sw->line_speed = dl->line;
     return gdr_sweep_speeds(d, c, dl, v, n, PSG_SWEEP_MAXSPEED, sw->speed, &sw->nspeed);
@@ -100,8 +100,7 @@ static int sweep_line(const gdr_deck *d, const gdr_model *m, const gdr_deck_card
     GDR_CALL(sweep_lane(d, m, c, dl, v[k].text, sp, &sw->lane[k]));
     for (int j = 0; j < k; j++) {
       if (sw->lane[j] == sw->lane[k]) {
-        return gdr_deck_error(d, dl->file, dl->line, c->keyword, "LANE: %s given twice",
-                              v[k].text);
+        return gdr_deck_error(d, dl->file, dl->line, c->keyword, "LANE: %s given twice", v[k].text);
       }
     }
   }
@@ -135,8 +134,7 @@ static int sweep_road(const gdr_deck *d, const gdr_deck_card *c, const gdr_param
   if (v[1].given) {
     seed = v[1].real;
     if (seed != floor(seed)) {
-      return gdr_deck_error(d, c->file, c->line, c->keyword, "SEED=%s: a whole number",
-                            v[1].text);
+      return gdr_deck_error(d, c->file, c->line, c->keyword, "SEED=%s: a whole number", v[1].text);
     }
   }
   sw->seed0 = (unsigned long long)seed;
@@ -232,8 +230,8 @@ int psg_sweep_check(const gdr_deck *d, const psg_spec *sp,
                     int (*check)(const gdr_deck *d, int file, int line, const psg_spec *cs))
 {
   const psg_sweep *sw = &sp->sweep;
-  const int line = sw->line_speed ? sw->line_speed
-                                  : (sw->line_lane ? sw->line_lane : d->cards[sw->card].line);
+  const int line =
+      sw->line_speed ? sw->line_speed : (sw->line_lane ? sw->line_lane : d->cards[sw->card].line);
   psg_spec *cs = malloc(sizeof *cs);
   GDR_CHECK(cs, GDR_ERR_NOMEM, "*PASSAGE SWEEP: out of memory");
   int rc = 0;

@@ -111,8 +111,8 @@ static char *sweep_header(const psg_sweep_result *sw)
   for (int i = 0; i < PSG_NEXTREME; i++) {
     const psg_extreme *e = &sw->row[0].ex[i];
     const char *c = comp_name[e->comp], *k = kind_name[e->kind];
-    n += snprintf(h + n, len - (size_t)n, ",%s_%s_pa,%s_%s_element,%s_%s_surface", c, k, c, k, c,
-                  k);
+    n +=
+        snprintf(h + n, len - (size_t)n, ",%s_%s_pa,%s_%s_element,%s_%s_surface", c, k, c, k, c, k);
   }
   snprintf(h + n, len - (size_t)n, ",min_force_n,contact_lost");
   return h;
@@ -224,8 +224,8 @@ void psg_sweep_report(const gdr_model *m, const psg_spec *sp, const psg_result *
       }
     }
     fprintf(log, "  DAF %s %s: largest %.4f in case %ld (%.4g km/h, road %s)\n",
-            sw->dafname[q].name, sw->dafname[q].qty, sw->daf[(size_t)best * sw->ndaf + q],
-            best + 1, sw->row[best].speed_kmh, sw->row[best].road);
+            sw->dafname[q].name, sw->dafname[q].qty, sw->daf[(size_t)best * sw->ndaf + q], best + 1,
+            sw->row[best].speed_kmh, sw->row[best].road);
   }
   double tmin = HUGE_VAL, tmax = 0.0;
   for (long k = 0; k < sw->ncase; k++) {

@@ -9,25 +9,12 @@
 #include "girder/keywords.h"
 #include "../testutil.h"
 
-static char *slurp(const char *path)
-{
-  FILE *f = fopen(path, "rb");
-  ck_assert_msg(f != NULL, "cannot open %s", path);
-  fseek(f, 0, SEEK_END);
-  long n = ftell(f);
-  fseek(f, 0, SEEK_SET);
-  char *s = malloc((size_t)n + 1);
-  ck_assert_int_eq(fread(s, 1, (size_t)n, f), (size_t)n);
-  s[n] = '\0';
-  fclose(f);
-  return s;
-}
 
 START_TEST(test_page_matches_tables)
 {
   char *out = NULL;
   ck_assert_int_eq(tu_run_girder("help --markdown", &out), 0);
-  char *page = slurp("docs/keywords.md");
+  char *page = tu_read_file("docs/keywords.md", NULL);
   ck_assert_msg(strcmp(out, page) == 0,
                 "docs/keywords.md is not what the tables give: regenerate it with "
                 "build/girder help --markdown > docs/keywords.md");

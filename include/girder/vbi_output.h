@@ -25,8 +25,9 @@ typedef struct gdr_vbi_row {
 } gdr_vbi_row;
 
 /* Statistics of n values: mean, sample standard deviation (n - 1), CoV = std / mean and the
- * 95th percentile (linear interpolation between order statistics, Hyndman–Fan type 7). */
-void gdr_vbi_stats(int n, const double *x, double *mean, double *std, double *cov, double *p95);
+ * 95th percentile (linear interpolation between order statistics, Hyndman–Fan type 7). x is
+ * sorted in place. */
+void gdr_vbi_stats(int n, double *x, double *mean, double *std, double *cov, double *p95);
 
 /* history.csv in dir: nrows rows of t, midspan w, M, a, then per traffic line i the front axle
  * position and the naxles[i] contact forces (v: nrows x that many values, row-major); columns

@@ -191,7 +191,7 @@ static int worst_first(const void *pa, const void *pb)
 }
 
 /* r->nfat slots by damage, worst first (ties in model order); malloc'd */
-static long *worst_order(const psg_result *r)
+long *psg_fatigue_worst_order(const psg_result *r)
 {
   long *o = malloc(sizeof(long) * ((size_t)r->nfat + 1));
   ranked *k = malloc(sizeof(ranked) * ((size_t)r->nfat + 1));
@@ -217,7 +217,7 @@ int psg_fatigue_write(const char *dir, const gdr_model *m, const psg_spec *sp,
   if (!sp->fat.on) {
     return 0;
   }
-  fat_ctx o = {m, sp, r, worst_order(r)};
+  fat_ctx o = {m, sp, r, psg_fatigue_worst_order(r)};
   GDR_CHECK(o.order, GDR_ERR_NOMEM, "*FATIGUE: out of memory");
   static const char *const tail = "cycles,damage,damage_life,dsigma_e2_pa";
   char h[256];

@@ -1596,7 +1596,7 @@ int gdr_passage_step_run(const gdr_deck *deck, const gdr_model *model, int step,
   GDR_CALL_GOTO(rc, done, psg_parse(deck, model, step, s->sp));
   rc = passage_modes(model, step, s->sp, modal_by_step, solver, log, &own, &modes);
   rc = rc < 0 ? rc : psg_setup(model, step, s->sp, modes, &solver->factor, &w, &s->r);
-  if (rc == 0 && s->sp->sweep.on) {
+  if (rc == 0 && psg_ncase(s->sp) > 0) {
     rc = psg_sweep_run(model, s->sp, modes, &w, &s->r, &s->sw);
   } else if (rc == 0) {
     rc = psg_crossing(model, s->sp, modes, &w, &s->r);

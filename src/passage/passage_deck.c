@@ -133,6 +133,46 @@ static const gdr_param_spec p_passage[] = {
 
 static const gdr_param_spec p_none[] = {END};
 
+/* *TRAFFIC's table: *PASSAGE's parameters but OUTPUT INTERVAL (a stream writes no frames), then
+ * its own (traffic_deck.c); filled on first use */
+#define TRAFFIC_NPARAM (PP_COUNT - 1 + PSG_TP_COUNT)
+static gdr_param_spec p_traffic[TRAFFIC_NPARAM + 1];
+
+static const gdr_param_spec *traffic_table(void)
+{
+  if (!p_traffic[0].name) {
+    int n = 0;
+    for (int i = 0; i < PP_COUNT; i++) {
+      if (i != PP_OUTPUT_INTERVAL) {
+        p_traffic[n++] = p_passage[i];
+      }
+    }
+    for (int i = 0; i < PSG_TP_COUNT; i++) {
+      p_traffic[n++] = psg_traffic_params[i];
+    }
+    p_traffic[n] = (gdr_param_spec)END;
+  }
+  return p_traffic;
+}
+
+/* the values of a *TRAFFIC card in *PASSAGE's order (v, OUTPUT INTERVAL not given) and its own
+ * (tv) */
+static int read_traffic_params(const gdr_deck *d, const gdr_deck_card *c, gdr_param_value *v,
+                               gdr_param_value *tv)
+{
+  gdr_param_value all[TRAFFIC_NPARAM];
+  GDR_CALL(gdr_params_read(d, c, traffic_table(), all));
+  for (int i = 0, n = 0; i < PP_COUNT; i++) {
+    if (i == PP_OUTPUT_INTERVAL) {
+      memset(&v[i], 0, sizeof v[i]);
+    } else {
+      v[i] = all[n++];
+    }
+  }
+  memcpy(tv, all + PP_COUNT - 1, sizeof(gdr_param_value) * PSG_TP_COUNT);
+  return 0;
+}
+
 /* The fields of a traffic line of *PASSAGE. */
 enum { TF_VEHICLE, TF_SPEED, TF_ENTRY, TF_LANE, TF_ACCEL, TF_COUNT };
 
@@ -180,6 +220,12 @@ static const gdr_keyword_spec specs[] = {
      "name, NODE AT, x, y, z [m]; surface TOP, MID or BOTTOM (default TOP); at most "
      PSG_STR(GDR_PASSAGE_MAX_MONITORS) " monitors",
      "histories of element stresses and node displacements of the *PASSAGE step it follows"},
+    {"TRAFFIC", GDR_KW_PROCEDURE, 0, p_traffic,
+     "MODEL=VEHICLES: 1 ... " PSG_STR(GDR_TRAFFIC_MAXTYPES) " lines vehicle, share (a *VEHICLE "
+     "with two or more axles and its share of the lorries); MODEL=FLM4: none",
+     "a stream of lorries over the shell model, each crossing alone (EN 1991-2 Fatigue Load "
+     "Model 4 or *VEHICLEs with shares): *PASSAGE's computation for every lorry on one set-up, "
+     "with *FATIGUE's damage summed over the stream and by lorry type"},
     {"PASSAGE SWEEP", GDR_KW_STEP, 0, psg_sweep_params,
      "one line each: SPEED, from, to, step [km/h] (or SPEED, v; 0 < v <= 1000, at most " PSG_STR(
          PSG_SWEEP_MAXSPEED) " speeds); CLASS, A ... H or SMOOTH (at most " PSG_STR(
@@ -203,12 +249,12 @@ static const gdr_keyword_spec specs[] = {
     {NULL, 0, 0, NULL, NULL, NULL},
 };
 
-static const char *const keywords[] = {"PASSAGE",         "PASSAGE MONITOR", "PASSAGE SWEEP",
-                                       "FATIGUE DETAIL", "FATIGUE",         "LANE",
-                                       NULL};
+static const char *const keywords[] = {"PASSAGE", "PASSAGE MONITOR", "TRAFFIC", "PASSAGE SWEEP",
+                                       "FATIGUE DETAIL", "FATIGUE", "LANE", NULL};
 
 const gdr_keyword_spec *gdr_passage_keyword_specs(void)
 {
+  traffic_table();
   return specs;
 }
 
@@ -219,7 +265,7 @@ const char *const *gdr_passage_keywords(void)
 
 int gdr_passage_is_step_keyword(const char *kw)
 {
-  return kw && strcmp(kw, "PASSAGE") == 0;
+  return kw && (strcmp(kw, "PASSAGE") == 0 || strcmp(kw, "TRAFFIC") == 0);
 }
 
 
@@ -934,15 +980,15 @@ static void x_extent(const gdr_model *m, double *xmin, double *xmax)
 static void first_line_of(const gdr_deck_card *c, const psg_spec *sp, int l, int *file,
                           int *line)
 {
-  for (int i = 0; i < sp->ntraffic; i++) {
+  for (int i = 0; i < sp->ntraffic && !sp->stream.on; i++) {
     if (sp->lane_of[i] == l) {
       *file = c->data[i].file;
       *line = c->data[i].line;
       return;
     }
   }
-  *file = sp->sweep.file; /* a lane of the sweep's LANE line only */
-  *line = sp->sweep.line_lane;
+  *file = sp->stream.on ? c->file : sp->sweep.file; /* a *TRAFFIC's LANE=, or a lane of the */
+  *line = sp->stream.on ? c->line : sp->sweep.line_lane; /* sweep's LANE line only */
 }
 
 /* The lane loads of the passage failed: the first *LANE whose own loads fail is named at the
@@ -1080,6 +1126,9 @@ static const char *beam_refusal(const gdr_model *m, int step, const psg_spec *sp
 
 void psg_spec_free(psg_spec *sp)
 {
+  if (sp) {
+    gdr_traffic_destroy(&sp->stream.traffic);
+  }
   for (int l = 0; sp && l < sp->nlanes; l++) {
     free(sp->lane[l].xyz);
     sp->lane[l].xyz = NULL;
@@ -1128,6 +1177,34 @@ int gdr_passage_describe(const gdr_deck *deck, const gdr_model *model, int step,
   return 0;
 }
 
+/* every lorry of a stream builds and crosses as a *PASSAGE's own traffic would (the errors at
+ * the *TRAFFIC card, naming the lorry) */
+static int check_stream(const gdr_deck *d, const psg_spec *sp)
+{
+  const gdr_deck_card *c = &d->cards[sp->card];
+  psg_spec *cs = malloc(sizeof *cs);
+  GDR_CHECK(cs, GDR_ERR_NOMEM, "*TRAFFIC: out of memory");
+  int rc = 0;
+  for (long k = 0; k < sp->stream.traffic->n && rc == 0; k++) {
+    long g;
+    int r;
+    psg_stream_case(sp, k, cs, &g, &r);
+    const gdr_lorry *l = &sp->stream.traffic->lorry[k];
+    check_at at = {c->file, c->line, "TRAFFIC", ""};
+    snprintf(at.what, sizeof at.what, "lorry %ld (%s at %.4g km/h): ", k + 1, l->name,
+             l->speed * GDR_KMH);
+    if (cs->ntraffic < 1) {
+      rc = gdr_deck_error(d, c->file, c->line, c->keyword, "%sits vehicle model cannot be "
+                          "built", at.what);
+      break;
+    }
+    rc = check_crossings(d, c, cs, &at);
+    rc = rc < 0 ? rc : check_steps(d, c, cs, &at);
+  }
+  free(cs);
+  return rc;
+}
+
 /* the step's *PASSAGE SWEEP, if it has one (its lanes join the traffic's before they are
  * checked) */
 static int read_sweep(const gdr_deck *d, const gdr_model *m, int step, psg_spec *sp)
@@ -1138,6 +1215,11 @@ static int read_sweep(const gdr_deck *d, const gdr_model *m, int step, psg_spec 
       break;
     }
     if (strcmp(c->keyword, "PASSAGE SWEEP") == 0) {
+      if (sp->stream.on) {
+        return gdr_deck_error(d, c->file, c->line, c->keyword,
+                              "belongs in a *PASSAGE step: a *TRAFFIC step's cases are its "
+                              "lorries");
+      }
       if (sp->sweep.on) {
         return gdr_deck_error(d, c->file, c->line, c->keyword,
                               "a second *PASSAGE SWEEP in step %s (the first at line %d): one a "
@@ -1159,14 +1241,26 @@ int psg_parse(const gdr_deck *d, const gdr_model *m, int step, psg_spec *sp)
   sp->card = st->ext_card;
   GDR_CHECK(m->nelems > 0, GDR_ERR_PARSE, "%s:%d: *PASSAGE needs a shell model", d->files[c->file],
             c->line);
-  gdr_param_value v[PP_COUNT];
-  GDR_CALL(gdr_params_read(d, c, p_passage, v));
+  gdr_param_value v[PP_COUNT], tv[PSG_TP_COUNT];
+  const int stream = strcmp(c->keyword, "TRAFFIC") == 0;
+  if (stream) {
+    GDR_CALL(read_traffic_params(d, c, v, tv));
+  } else {
+    GDR_CALL(gdr_params_read(d, c, p_passage, v));
+  }
   GDR_CALL(parse_modes(d, m, c, v, step, sp));
   GDR_CALL(parse_settings(d, m, c, v, sp));
+  if (stream) {
+    sp->out_interval = 0.0;
+  }
   GDR_CALL(parse_bridge(d, c, v, sp));
   GDR_CALL(check_relevance(d, c, v, sp));
   GDR_CALL(check_settings(d, c, sp));
-  GDR_CALL(parse_traffic(d, m, c, sp));
+  if (stream) {
+    GDR_CALL(psg_stream_read(d, m, c, tv, sp));
+  } else {
+    GDR_CALL(parse_traffic(d, m, c, sp));
+  }
   GDR_CALL(read_sweep(d, m, step, sp));
   GDR_CALL(check_lanes(d, m, c, sp));
   char why[256];
@@ -1178,10 +1272,15 @@ int psg_parse(const gdr_deck *d, const gdr_model *m, int step, psg_spec *sp)
                           "of any bridge",
                           why);
   }
-  GDR_CALL(check_crossings(d, c, sp, NULL));
-  GDR_CALL(check_steps(d, c, sp, NULL));
+  if (!sp->stream.on) { /* a stream's lorries are checked one by one (check_stream) */
+    GDR_CALL(check_crossings(d, c, sp, NULL));
+    GDR_CALL(check_steps(d, c, sp, NULL));
+  }
   if (sp->sweep.on) {
     GDR_CALL(psg_sweep_check(d, sp, check_case));
+  }
+  if (sp->stream.on) {
+    GDR_CALL(check_stream(d, sp));
   }
   /* monitors: the *PASSAGE MONITOR cards up to *END STEP */
   for (int i = st->ext_card + 1; i < d->ncards; i++) {
@@ -1200,7 +1299,7 @@ int psg_parse(const gdr_deck *d, const gdr_model *m, int step, psg_spec *sp)
       GDR_CALL(psg_fatigue_read(d, m, i, &sp->fat));
     }
   }
-  sp->fat.crossings = sp->sweep.on ? (double)sp->sweep.ncase : 1.0;
+  sp->fat.crossings = psg_ncase(sp) > 0 ? (double)psg_ncase(sp) : 1.0;
   return 0;
 }
 
@@ -1232,7 +1331,7 @@ static int check_placement(const gdr_deck *deck, const gdr_model *model)
   int in_passage = 0;
   for (int i = 0; i < deck->ncards; i++) {
     const gdr_deck_card *c = &deck->cards[i];
-    if (strcmp(c->keyword, "PASSAGE") == 0) {
+    if (strcmp(c->keyword, "PASSAGE") == 0 || strcmp(c->keyword, "TRAFFIC") == 0) {
       if (!is_procedure_card(model, i)) {
         return gdr_deck_error(deck, c->file, c->line, c->keyword,
                               "belongs inside *STEP ... *END STEP, as the step's procedure");

@@ -73,6 +73,9 @@ void psg_fatigue_result_free(psg_result *r);
  * the other VTU files of the step have it */
 int psg_fatigue_write(const char *dir, const gdr_model *m, const psg_spec *sp,
                       const psg_result *r, const double *xyz, const int *conn, const int *eid);
+/* The counted element surfaces of r worst first (by damage, then by slot): nfat slots, malloc'd
+ * (NULL: out of memory). */
+long *psg_fatigue_worst_order(const psg_result *r);
 /* its lines of the printed summary */
 void psg_fatigue_report(const gdr_model *m, const psg_spec *sp, const psg_result *r, FILE *log);
 

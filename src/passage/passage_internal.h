@@ -14,6 +14,7 @@
 #include "girder/modalstress.h"
 #include "girder/model.h"
 #include "girder/passage.h"
+#include "girder/traffic.h"
 #include "girder/vbi.h"
 #include "girder/vehicle.h"
 
@@ -104,6 +105,24 @@ typedef struct psg_sweep {
   long ncase;                          /* crossings [-] */
 } psg_sweep;
 
+/* *TRAFFIC (traffic_deck.c): a stream of lorries, each crossing the bridge alone (EN 1991-2
+ * §4.6.5: FLM4's lorries cross alone), as the cases of a study on one set-up. */
+enum psg_stream_model { PSG_STREAM_FLM4 = 0, PSG_STREAM_VEHICLES = 1 };
+#define PSG_STREAM_MAXLORRIES 100000 /* lorries of one *TRAFFIC step [-] */
+typedef struct psg_stream {
+  int on;                                   /* the step is a *TRAFFIC [-] */
+  int model;                                /* enum psg_stream_model [-] */
+  int composition;                          /* FLM4: enum gdr_flm4_traffic [-] */
+  int lorry_model;                          /* FLM4: enum gdr_lorry_model [-] */
+  int ntypes;                               /* [-] */
+  gdr_lorry_type type[GDR_TRAFFIC_MAXTYPES];  /* [-] */
+  double share[GDR_TRAFFIC_MAXTYPES];       /* as given (normalised by the stream) [-] */
+  gdr_vehicle veh[GDR_TRAFFIC_MAXTYPES];    /* VEHICLES: each type's *VEHICLE [-] */
+  gdr_traffic *traffic;                     /* the drawn lorries; owned [-] */
+  double speed_kmh, speed_sd_kmh, speed_min_kmh, speed_max_kmh; /* [km/h] */
+  unsigned long long seed;                  /* SEED [-] */
+} psg_stream;
+
 typedef struct psg_spec {
   int card;                        /* the *PASSAGE card [-] */
   int freq_step;                   /* frequency step giving the modes, -1 = solve them here [-] */
@@ -142,7 +161,14 @@ typedef struct psg_spec {
   int nmon;                           /* [-] */
   psg_monitor mon[PSG_MAXMON];        /* [-] */
   psg_sweep sweep;                    /* *PASSAGE SWEEP (sweep.on = 0: none) [-] */
+  psg_stream stream;                  /* *TRAFFIC (stream.on = 0: a *PASSAGE) [-] */
 } psg_spec;
+
+/* The cases of a study on one set-up: a sweep's or a stream's lorries; 0 for a single crossing. */
+static inline long psg_ncase(const psg_spec *sp)
+{
+  return sp->sweep.on ? sp->sweep.ncase : (sp->stream.on ? sp->stream.traffic->n : 0);
+}
 
 /* The wheel track the lanes are sampled for: TRACK with COUPLING=SHELL, else 0 (one contact on
  * the centre line). */
@@ -186,6 +212,43 @@ int psg_sweep_read(const gdr_deck *d, const gdr_model *m, int card, psg_spec *sp
 void psg_sweep_case(const psg_spec *base, long k, psg_spec *cs, long *group, int *real);
 int psg_sweep_check(const gdr_deck *d, const psg_spec *sp,
                     int (*check)(const gdr_deck *d, int file, int line, const psg_spec *cs));
+
+/* *TRAFFIC (traffic_deck.c): its own parameters (after *PASSAGE's in the keyword's table, which
+ * passage_deck.c puts together); the stream of the *TRAFFIC card c (its own parameters' values
+ * tv) into sp->stream, drawn, with its lane as sp's only lane (LANE=: a *LANE, or the centre y
+ * of a straight lane along x) and lorry 0 as sp's traffic; psg_stream_case: lorry k as a spec
+ * (a copy of base whose traffic is that lorry's vehicles at its speed on its road realisation),
+ * its group the lorry's type. psg_stream_check: every lorry's crossing checked as a *PASSAGE's
+ * own (errors at the card). */
+enum {
+  PSG_TP_MODEL,
+  PSG_TP_COMPOSITION,
+  PSG_TP_LORRIES,
+  PSG_TP_FLOW,
+  PSG_TP_DURATION,
+  PSG_TP_SPEED,
+  PSG_TP_SPEED_SD,
+  PSG_TP_SPEED_MIN,
+  PSG_TP_SPEED_MAX,
+  PSG_TP_SEED,
+  PSG_TP_LANE,
+  PSG_TP_LORRY_MODEL,
+  PSG_TP_COUNT
+};
+extern const gdr_param_spec psg_traffic_params[];
+int psg_stream_read(const gdr_deck *d, const gdr_model *m, const gdr_deck_card *c,
+                    const gdr_param_value *tv, psg_spec *sp);
+void psg_stream_case(const psg_spec *base, long k, psg_spec *cs, long *group, int *real);
+
+/* case k of a study (a sweep's or a stream's) as a spec: psg_sweep_case or psg_stream_case */
+static inline void psg_case_of(const psg_spec *base, long k, psg_spec *cs, long *group, int *real)
+{
+  if (base->stream.on) {
+    psg_stream_case(base, k, cs, group, real);
+  } else {
+    psg_sweep_case(base, k, cs, group, real);
+  }
+}
 
 /* *LANE (lane_deck.c): the keyword's parameter table; the lane of *LANE card `card` into *ln
  * (its points in the order of travel: OFFSET= from the model's axis, or POINTS); every *LANE
@@ -317,6 +380,10 @@ typedef struct psg_case_row {
   int random_road;               /* 1: seed is the realisation's [-] */
   unsigned long long seed;       /* [-] */
   int lane;                      /* index into psg_spec.lane of its first vehicle [-] */
+  int type;                      /* *TRAFFIC: the lorry's type, -1 for a sweep's case [-] */
+  double gross_kn;               /* *TRAFFIC: the lorry's gross weight [kN] */
+  double damage_max;             /* *FATIGUE with a set: the crossing's largest damage [-] */
+  double mon_damage[PSG_MAXMON]; /* *FATIGUE: the crossing's damage at each counted monitor [-] */
   double min_force;              /* smallest tyre force [N] */
   int contact_lost;              /* contact losses [-] */
   double daf_s;                  /* DAF of the peak sigma_x (summary.csv's) [-] */
@@ -335,6 +402,11 @@ typedef struct psg_sweep_result {
   double *daf;          /* ncase x ndaf DAFs [-] */
   double *dyn;          /* ncase x ndaf their dynamic maxima [Pa | m] */
   double t_cases;       /* wall time of all crossings [s] */
+  long ngroup;          /* groups (a sweep's: speed x class x lane; a stream's: lorry types) */
+  /* *FATIGUE of a stream: damage by lorry type at each counted monitor and at every counted
+     element surface (ntypes x nfat, type slowest) [-] */
+  double mon_damage_type[PSG_MAXMON][GDR_TRAFFIC_MAXTYPES];
+  double *fat_damage_type;
 } psg_sweep_result;
 
 /* The results of one *PASSAGE step (passage.h): computed in passage.c, written and reported in

@@ -726,14 +726,16 @@ static void report_settings(const psg_spec *sp, const psg_result *r, FILE *log)
               r->nmodes);
     }
   }
+  char veh[48];
+  snprintf(veh, sizeof veh, sp->stream.on ? "the lorries of the stream" : "%d vehicle(s)",
+           sp->ntraffic);
   if (r->has_beam) {
     fprintf(log,
-            "  beam VBI: %s beam, L %.4g m, EI %.4g N m2, %.5g kg/m, f1 %.4g Hz; %d "
-            "vehicle(s), dt %g s\n",
+            "  beam VBI: %s beam, L %.4g m, EI %.4g N m2, %.5g kg/m, f1 %.4g Hz; %s, dt %g s\n",
             sp->beam_given ? "given" : "shell-derived", r->beam_L, r->beam_EI, r->beam_mu,
-            r->f_beam, sp->ntraffic, sp->dt);
+            r->f_beam, veh, sp->dt);
   } else {
-    fprintf(log, "  %d vehicle(s) on %d lane(s), dt %g s\n", sp->ntraffic, sp->nlanes, sp->dt);
+    fprintf(log, "  %s on %d lane(s), dt %g s\n", veh, sp->nlanes, sp->dt);
   }
   for (int l = 0; l < sp->nlanes && sp->named_lanes; l++) {
     const double *e = r->lane_ends[l];
@@ -745,7 +747,7 @@ static void report_settings(const psg_spec *sp, const psg_result *r, FILE *log)
           "%.1f %% of their nonzero rows stored at CORRECTION TOL %.0e), %d %s\n",
           r->nmodes, sp->zeta, sp->integration == PSG_EXACT ? "exact" : "Newmark",
           sp->correction ? "mode acceleration" : "none", r->nfield, 100.0 * r->corr_fill,
-          sp->corr_tol, r->nt, sp->sweep.on ? "crossings" : "steps");
+          sp->corr_tol, r->nt, psg_ncase(sp) > 0 ? "crossings" : "steps");
 }
 
 /* the midspan deflection of each span the model defines with its DAF (or why there is none), and

@@ -24,6 +24,7 @@ void psg_sweep_result_free(psg_sweep_result **sw)
   free((*sw)->dafname);
   free((*sw)->daf);
   free((*sw)->dyn);
+  free((*sw)->fat_damage_type);
   free(*sw);
   *sw = NULL;
 }
@@ -120,6 +121,25 @@ static int cycles_append(gdr_cycles *s, const gdr_cycles *c)
   return 0;
 }
 
+/* a stream's lorry's damage added to its type's */
+static int fatigue_by_type(const psg_spec *sp, const psg_result *r, long k, psg_sweep_result *sw)
+{
+  const int t = sw->row[k].type, nt = sp->stream.ntypes;
+  if (k == 0) {
+    sw->fat_damage_type = calloc((size_t)r->nfat * nt + 1, sizeof(double));
+    GDR_CHECK(sw->fat_damage_type, GDR_ERR_NOMEM,
+              "*TRAFFIC: out of memory for the damage of %ld element surfaces by lorry type",
+              r->nfat);
+  }
+  for (long s = 0; s < r->nfat; s++) {
+    sw->fat_damage_type[(size_t)t * r->nfat + s] += r->fat_damage[s];
+  }
+  for (int j = 0; j < r->nfat_mon; j++) {
+    sw->mon_damage_type[j][t] += r->mon_damage[j];
+  }
+  return 0;
+}
+
 /* case k's counts added to the sums (the same rows and monitors every case) */
 static int fatigue_fold(const psg_result *r, long k, sweep_env *e)
 {
@@ -161,6 +181,20 @@ static int case_row(const psg_spec *cs, const psg_result *r, long k, long group,
   row->min_force = r->min_force;
   row->contact_lost = r->contact_lost;
   row->daf_s = r->daf_s;
+  row->type = cs->stream.on ? (int)group : -1;
+  row->gross_kn = 0.0;
+  for (int i = 0; i < cs->ntraffic; i++) {
+    for (int a = 0; a < cs->veh[i].naxles; a++) {
+      row->gross_kn += cs->veh[i].static_load[a] * 1e-3;
+    }
+  }
+  row->damage_max = 0.0;
+  for (long s = 0; s < r->nfat; s++) {
+    row->damage_max = fmax(row->damage_max, r->fat_damage[s]);
+  }
+  for (int j = 0; j < r->nfat_mon; j++) {
+    row->mon_damage[j] = r->mon_damage[j];
+  }
   memcpy(row->ex, r->ex, sizeof row->ex);
   for (int i = 0; i < PSG_NEXTREME; i++) {
     row->t_ex[i] = r->t[r->ex[i].it];
@@ -234,7 +268,7 @@ static int sweep_case_run(const gdr_model *m, const psg_spec *sp, const gdr_moda
   long group;
   int real;
   double t0 = gdr_timing_now();
-  psg_sweep_case(sp, k, cs, &group, &real);
+  psg_case_of(sp, k, cs, &group, &real);
   GDR_CALL(psg_crossing(m, cs, modes, w, r));
   psg_summarise(m, cs, r);
   GDR_CALL(psg_result_check(m, r));
@@ -242,6 +276,9 @@ static int sweep_case_run(const gdr_model *m, const psg_spec *sp, const gdr_moda
   env_fold(r, k, e);
   if (sp->fat.on) {
     GDR_CALL(fatigue_fold(r, k, e));
+  }
+  if (sp->fat.on && sp->stream.on) {
+    GDR_CALL(fatigue_by_type(sp, r, k, sw));
   }
   psg_crossing_free(w, r);
   sw->row[k].wall_s = gdr_timing_now() - t0;
@@ -252,7 +289,7 @@ int psg_sweep_run(const gdr_model *m, const psg_spec *sp, const gdr_modal_result
                   psg_result *r, psg_sweep_result **out)
 {
   *out = NULL;
-  const long ncase = sp->sweep.ncase;
+  const long ncase = psg_ncase(sp);
   psg_sweep_result *sw = calloc(1, sizeof *sw);
   psg_spec *cs = malloc(sizeof *cs);
   sweep_env e;
@@ -266,7 +303,8 @@ int psg_sweep_run(const gdr_model *m, const psg_spec *sp, const gdr_modal_result
   GDR_CALL_GOTO(rc, done, env_alloc(r->nrow, &e));
   double t0 = gdr_timing_now();
   w->progress = NULL; /* the crossings' own phases stay quiet under the sweep's */
-  gdr_progress_begin(progress, "passage sweep: crossings", ncase);
+  gdr_progress_begin(progress, sp->stream.on ? "traffic: lorries" : "passage sweep: crossings",
+                     ncase);
   for (long k = 0; k < ncase && rc == 0; k++) {
     rc = sweep_case_run(m, sp, modes, k, cs, w, r, &e, sw);
     if (rc < 0) {
@@ -281,6 +319,13 @@ int psg_sweep_run(const gdr_model *m, const psg_spec *sp, const gdr_modal_result
   gdr_progress_end(progress);
   w->progress = progress;
   sw->t_cases = gdr_timing_now() - t0;
+  sw->ngroup = 0;
+  for (long k = 0; k < sw->ncase && rc == 0; k++) {
+    sw->ngroup = sw->row[k].group + 1 > sw->ngroup ? sw->row[k].group + 1 : sw->ngroup;
+  }
+  if (sp->stream.on) {
+    sw->ngroup = sp->stream.ntypes;
+  }
   GDR_CALL_GOTO(rc, done, rc);
   psg_crossing_free(w, r);
   GDR_CALL_GOTO(rc, done, env_into_result(sp, ncase, &e, r));

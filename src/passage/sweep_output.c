@@ -12,6 +12,7 @@
 #include "girder/error.h"
 #include "girder/timing.h"
 #include "girder/vbi_output.h"
+#include "passage_fatigue.h"
 #include "passage_sweep.h"
 
 static const char *const comp_name[7] = {"sxx", "syy", "szz", "sxy", "syz", "sxz", "mises"};
@@ -25,26 +26,33 @@ typedef struct sweep_ctx {
   const psg_sweep_result *sw;
 } sweep_ctx;
 
-/* the quantities of a case that sweep_stats.csv summarises: q < ndaf a DAF, then the DAF of
- * the peak sigma_x, the extremes' values, the smallest tyre force */
-static int nquantity(const psg_sweep_result *sw)
+/* the counted monitors and the set of *FATIGUE (their damage per case is a quantity too) */
+static int nfat_cols(const sweep_ctx *o)
 {
-  return sw->ndaf + 1 + PSG_NEXTREME + 1;
+  return o->sp->fat.on ? o->r->nfat_mon + (o->sp->fat.elset >= 0) : 0;
 }
 
-static double quantity(const psg_sweep_result *sw, long k, int q, char *name, size_t len,
+/* the quantities of a case that the statistics summarise: q < ndaf a DAF, then the DAF of the
+ * peak sigma_x, the extremes' values, the smallest tyre force, the damage at each counted
+ * monitor and the largest of the set */
+static int nquantity(const sweep_ctx *o)
+{
+  return o->sw->ndaf + 1 + PSG_NEXTREME + 1 + nfat_cols(o);
+}
+
+static double quantity(const sweep_ctx *o, long k, int q, char *name, size_t len,
                        const char **unit)
 {
+  const psg_sweep_result *sw = o->sw;
   const psg_case_row *row = &sw->row[k];
+  *unit = "-";
   if (q < sw->ndaf) {
     snprintf(name, len, "daf_%s_%s", sw->dafname[q].name, sw->dafname[q].qty);
-    *unit = "-";
     return sw->daf[(size_t)k * sw->ndaf + q];
   }
   q -= sw->ndaf;
   if (q == 0) {
     snprintf(name, len, "daf_sx_peak");
-    *unit = "-";
     return row->daf_s;
   }
   if (q <= PSG_NEXTREME) {
@@ -53,34 +61,55 @@ static double quantity(const psg_sweep_result *sw, long k, int q, char *name, si
     *unit = "pa";
     return e->v;
   }
-  snprintf(name, len, "min_force");
-  *unit = "n";
-  return row->min_force;
+  q -= PSG_NEXTREME + 1;
+  if (q == 0) {
+    snprintf(name, len, "min_force");
+    *unit = "n";
+    return row->min_force;
+  }
+  q -= 1;
+  if (q < o->r->nfat_mon) {
+    snprintf(name, len, "damage_%s", o->sp->mon[o->r->fat_mon[q]].name);
+    return row->mon_damage[q];
+  }
+  snprintf(name, len, "damage_max");
+  return row->damage_max;
 }
 
 static int case_fields(gdr_csv *w, const sweep_ctx *o, const psg_case_row *row)
 {
   GDR_CALL(gdr_csv_double(w, row->speed_kmh));
   GDR_CALL(gdr_csv_str(w, row->road));
+  char seed[24] = "";
   if (row->random_road) {
-    GDR_CALL(gdr_csv_int(w, (long long)row->seed));
-  } else {
-    GDR_CALL(gdr_csv_str(w, ""));
+    snprintf(seed, sizeof seed, "%llu", row->seed);
   }
+  GDR_CALL(gdr_csv_str(w, seed));
   GDR_CALL(gdr_csv_str(w, o->sp->lane[row->lane].name));
   return 0;
 }
 
+/* a case's row: sweep.csv (case, group, speed, road, seed, lane, realisation) or lorries.csv
+ * (lorry, type, speed, road, seed, lane, gross weight), then the quantities */
 static int sweep_rows(gdr_csv *w, const void *arg)
 {
   const sweep_ctx *o = arg;
   const psg_sweep_result *sw = o->sw;
+  const int stream = o->sp->stream.on;
   for (long k = 0; k < sw->ncase; k++) {
     const psg_case_row *row = &sw->row[k];
     GDR_CALL(gdr_csv_int(w, k + 1));
-    GDR_CALL(gdr_csv_int(w, row->group + 1));
+    if (stream) {
+      GDR_CALL(gdr_csv_str(w, o->sp->stream.type[row->type].name));
+    } else {
+      GDR_CALL(gdr_csv_int(w, row->group + 1));
+    }
     GDR_CALL(case_fields(w, o, row));
-    GDR_CALL(gdr_csv_int(w, row->real));
+    if (stream) {
+      GDR_CALL(gdr_csv_double(w, row->gross_kn));
+    } else {
+      GDR_CALL(gdr_csv_int(w, row->real));
+    }
     GDR_CALL(gdr_csv_doubles(w, sw->ndaf, sw->daf + (size_t)k * sw->ndaf));
     GDR_CALL(gdr_csv_double(w, row->daf_s));
     for (int i = 0; i < PSG_NEXTREME; i++) {
@@ -90,20 +119,26 @@ static int sweep_rows(gdr_csv *w, const void *arg)
     }
     GDR_CALL(gdr_csv_double(w, row->min_force));
     GDR_CALL(gdr_csv_int(w, row->contact_lost));
+    for (int q = 0; q < nfat_cols(o); q++) {
+      GDR_CALL(gdr_csv_double(w, q < o->r->nfat_mon ? row->mon_damage[q] : row->damage_max));
+    }
     GDR_CALL(gdr_csv_endrow(w));
   }
   return 0;
 }
 
-/* sweep.csv's header into a malloc'd string */
-static char *sweep_header(const psg_sweep_result *sw)
+/* the header of sweep_rows' table into a malloc'd string */
+static char *sweep_header(const sweep_ctx *o)
 {
-  size_t len = 256 + (size_t)sw->ndaf * (GDR_NAME_LEN + 24) + PSG_NEXTREME * 64;
+  const psg_sweep_result *sw = o->sw;
+  size_t len = 512 + (size_t)(sw->ndaf + PSG_MAXMON) * (GDR_NAME_LEN + 24) + PSG_NEXTREME * 64;
   char *h = malloc(len);
   if (!h) {
     return NULL;
   }
-  int n = snprintf(h, len, "case,group,speed_kmh,road,seed,lane,realisation");
+  int n = snprintf(h, len, "%s", o->sp->stream.on
+                                     ? "lorry,type,speed_kmh,road,seed,lane,gross_weight_kn"
+                                     : "case,group,speed_kmh,road,seed,lane,realisation");
   for (int q = 0; q < sw->ndaf; q++) {
     n += snprintf(h + n, len - (size_t)n, ",daf_%s_%s", sw->dafname[q].name, sw->dafname[q].qty);
   }
@@ -114,38 +149,65 @@ static char *sweep_header(const psg_sweep_result *sw)
     n +=
         snprintf(h + n, len - (size_t)n, ",%s_%s_pa,%s_%s_element,%s_%s_surface", c, k, c, k, c, k);
   }
-  snprintf(h + n, len - (size_t)n, ",min_force_n,contact_lost");
+  n += snprintf(h + n, len - (size_t)n, ",min_force_n,contact_lost");
+  for (int q = 0; q < nfat_cols(o); q++) {
+    n += snprintf(h + n, len - (size_t)n, ",damage_%s",
+                  q < o->r->nfat_mon ? o->sp->mon[o->r->fat_mon[q]].name : "max");
+  }
   return h;
 }
 
-/* one row per group and quantity */
+/* one group's statistics rows: its leading fields, then per quantity n, mean, sd, CoV, p95 */
+static int group_rows(gdr_csv *w, const sweep_ctx *o, const long *idx, int n, double *x)
+{
+  const psg_sweep_result *sw = o->sw;
+  const psg_case_row *first = &sw->row[idx[0]];
+  for (int q = 0; q < nquantity(o); q++) {
+    char name[GDR_NAME_LEN + 32];
+    const char *unit = "-";
+    for (int i = 0; i < n; i++) {
+      x[i] = quantity(o, idx[i], q, name, sizeof name, &unit);
+    }
+    double st[4];
+    gdr_vbi_stats(n, x, &st[0], &st[1], &st[2], &st[3]);
+    if (o->sp->stream.on) {
+      GDR_CALL(gdr_csv_str(w, o->sp->stream.type[first->type].name));
+    } else {
+      GDR_CALL(gdr_csv_int(w, first->group + 1));
+      GDR_CALL(case_fields(w, o, first));
+    }
+    GDR_CALL(gdr_csv_int(w, n));
+    GDR_CALL(gdr_csv_str(w, name));
+    GDR_CALL(gdr_csv_str(w, unit));
+    GDR_CALL(gdr_csv_doubles(w, 4, st));
+    GDR_CALL(gdr_csv_endrow(w));
+  }
+  return 0;
+}
+
+/* one row per group (a sweep's speed, class and lane; a stream's lorry type) and quantity; a
+ * stream's type without lorries has none */
 static int stats_rows(gdr_csv *w, const void *arg)
 {
   const sweep_ctx *o = arg;
   const psg_sweep_result *sw = o->sw;
-  const int nreal = o->sp->sweep.nreal;
-  double *x = malloc(sizeof(double) * (size_t)nreal);
-  GDR_CHECK(x, GDR_ERR_NOMEM, "sweep_stats.csv: out of memory");
+  long *idx = malloc(sizeof(long) * (size_t)sw->ncase);
+  double *x = malloc(sizeof(double) * (size_t)sw->ncase);
   int rc = 0;
-  for (long k0 = 0; k0 < sw->ncase && rc == 0; k0 += nreal) {
-    for (int q = 0; q < nquantity(sw) && rc == 0; q++) {
-      char name[GDR_NAME_LEN + 32];
-      const char *unit = "-";
-      for (int i = 0; i < nreal; i++) {
-        x[i] = quantity(sw, k0 + i, q, name, sizeof name, &unit);
+  GDR_CHECK_GOTO(rc, done, idx && x, GDR_ERR_NOMEM, "statistics: out of memory");
+  for (long g = 0; g < sw->ngroup && rc == 0; g++) {
+    int n = 0;
+    for (long k = 0; k < sw->ncase; k++) {
+      if (sw->row[k].group == g) {
+        idx[n++] = k;
       }
-      double st[4];
-      gdr_vbi_stats(nreal, x, &st[0], &st[1], &st[2], &st[3]);
-      GDR_CALL_GOTO(rc, done, gdr_csv_int(w, sw->row[k0].group + 1));
-      GDR_CALL_GOTO(rc, done, case_fields(w, o, &sw->row[k0]));
-      GDR_CALL_GOTO(rc, done, gdr_csv_int(w, nreal));
-      GDR_CALL_GOTO(rc, done, gdr_csv_str(w, name));
-      GDR_CALL_GOTO(rc, done, gdr_csv_str(w, unit));
-      GDR_CALL_GOTO(rc, done, gdr_csv_doubles(w, 4, st));
-      GDR_CALL_GOTO(rc, done, gdr_csv_endrow(w));
+    }
+    if (n > 0) {
+      rc = group_rows(w, o, idx, n, x);
     }
   }
 done:
+  free(idx);
   free(x);
   return rc;
 }
@@ -176,21 +238,69 @@ static int extreme_rows(gdr_csv *w, const void *arg)
   return 0;
 }
 
+/* damage_types.csv: a stream's damage by lorry type at each counted monitor and at the worst
+ * element surfaces of the set (hotspots.csv's), with the type's share of it */
+static int type_rows(gdr_csv *w, const void *arg)
+{
+  const sweep_ctx *o = arg;
+  const psg_stream *st = &o->sp->stream;
+  const psg_result *r = o->r;
+  const psg_sweep_result *sw = o->sw;
+  long *order = o->sp->fat.elset >= 0 ? psg_fatigue_worst_order(r) : NULL;
+  GDR_CHECK(order || o->sp->fat.elset < 0, GDR_ERR_NOMEM, "damage_types.csv: out of memory");
+  const int nhot = order ? (int)(r->nfat < o->sp->fat.nhot ? r->nfat : o->sp->fat.nhot) : 0;
+  int rc = 0;
+  for (int t = 0; t < st->ntypes; t++) {
+    long n = 0;
+    for (long k = 0; k < sw->ncase; k++) {
+      n += sw->row[k].type == t;
+    }
+    for (int j = 0; j < r->nfat_mon + nhot; j++) {
+      const int mon = j < r->nfat_mon;
+      const long s = mon ? 0 : order[j - r->nfat_mon];
+      const psg_monitor *pm = mon ? &o->sp->mon[r->fat_mon[j]] : NULL;
+      const double d = mon ? sw->mon_damage_type[j][t] : sw->fat_damage_type[(size_t)t * r->nfat + s];
+      const double all = mon ? r->mon_damage[j] : r->fat_damage[s];
+      GDR_CALL_GOTO(rc, done, gdr_csv_str(w, st->type[t].name));
+      GDR_CALL_GOTO(rc, done, gdr_csv_int(w, n));
+      GDR_CALL_GOTO(rc, done, gdr_csv_str(w, mon ? pm->name : ""));
+      GDR_CALL_GOTO(rc, done, gdr_csv_int(w, o->m->elems[mon ? pm->index : r->fat_elem[s]].id));
+      GDR_CALL_GOTO(rc, done, gdr_csv_str(w, surf_name[mon ? pm->surface : r->fat_surf[s]]));
+      GDR_CALL_GOTO(rc, done, gdr_csv_double(w, d));
+      GDR_CALL_GOTO(rc, done, gdr_csv_double(w, psg_fatigue_life(&o->sp->fat, d)));
+      GDR_CALL_GOTO(rc, done, gdr_csv_double(w, all > 0.0 ? d / all : 0.0));
+      GDR_CALL_GOTO(rc, done, gdr_csv_endrow(w));
+    }
+  }
+done:
+  free(order);
+  return rc;
+}
+
 int psg_sweep_write(const char *dir, const gdr_model *m, const psg_spec *sp, const psg_result *r,
                     const psg_sweep_result *sw)
 {
   const sweep_ctx o = {m, sp, r, sw};
-  char *h = sweep_header(sw);
+  const int stream = sp->stream.on;
+  char *h = sweep_header(&o);
   GDR_CHECK(h, GDR_ERR_NOMEM, "sweep.csv: out of memory");
-  int rc = psg_write_csv(dir, "sweep.csv", h, 0, sweep_rows, &o);
+  /* a stream's speeds to every digit, so that a lorry can be run again as a *PASSAGE */
+  int rc = psg_write_csv(dir, stream ? "lorries.csv" : "sweep.csv", h, stream ? 17 : 0,
+                         sweep_rows, &o);
   free(h);
   GDR_CALL(rc);
-  GDR_CALL(psg_write_csv(dir, "sweep_stats.csv",
-                         "group,speed_kmh,road,seed,lane,cases,quantity,unit,mean,sd,cov,p95", 0,
-                         stats_rows, &o));
+  GDR_CALL(psg_write_csv(dir, stream ? "traffic_stats.csv" : "sweep_stats.csv",
+                         stream ? "type,lorries,quantity,unit,mean,sd,cov,p95"
+                                : "group,speed_kmh,road,seed,lane,cases,quantity,unit,mean,sd,cov,p95",
+                         0, stats_rows, &o));
   GDR_CALL(psg_write_csv(dir, "extremes.csv",
                          "quantity,kind,value_pa,element,surface,case,t_s,x_m,y_m,z_m", 0,
                          extreme_rows, &o));
+  if (stream && sp->fat.on) {
+    GDR_CALL(psg_write_csv(dir, "damage_types.csv",
+                           "type,lorries,monitor,element,surface,damage,damage_life,share", 17,
+                           type_rows, &o));
+  }
   return 0;
 }
 
@@ -198,11 +308,24 @@ void psg_sweep_report(const gdr_model *m, const psg_spec *sp, const psg_result *
                       const psg_sweep_result *sw, FILE *log)
 {
   const psg_sweep *s = &sp->sweep;
-  fprintf(log,
-          "  sweep: %ld crossings (%d speed(s) x %d road class(es) x %d lane(s) x %d "
-          "realisation(s)) on one set-up\n",
-          sw->ncase, s->nspeed > 0 ? s->nspeed : 1, s->nclass > 0 ? s->nclass : 1,
-          s->nlane > 0 ? s->nlane : 1, s->nreal);
+  if (sp->stream.on) {
+    fprintf(log, "  traffic: %ld lorries on lane %s, each crossing alone, on one set-up:", sw->ncase,
+            sp->lane[0].name);
+    for (int t = 0; t < sp->stream.ntypes; t++) {
+      long n = 0;
+      for (long k = 0; k < sw->ncase; k++) {
+        n += sw->row[k].type == t;
+      }
+      fprintf(log, "%s %ld %s", t ? "," : "", n, sp->stream.type[t].name);
+    }
+    fputc('\n', log);
+  } else {
+    fprintf(log,
+            "  sweep: %ld crossings (%d speed(s) x %d road class(es) x %d lane(s) x %d "
+            "realisation(s)) on one set-up\n",
+            sw->ncase, s->nspeed > 0 ? s->nspeed : 1, s->nclass > 0 ? s->nclass : 1,
+            s->nlane > 0 ? s->nlane : 1, s->nreal);
+  }
   for (int i = 0; i < PSG_NEXTREME; i++) {
     const psg_extreme *e = &r->ex[i];
     if (e->comp != 0 && e->comp != 5 && e->comp != 6) {
@@ -210,11 +333,12 @@ void psg_sweep_report(const gdr_model *m, const psg_spec *sp, const psg_result *
     }
     const psg_case_row *row = &sw->row[e->it];
     fprintf(log,
-            "  %-5s %s %9.4g MPa at element %d (%s; x %.2f, y %.2f, z %.2f m) in case %d (%.4g "
+            "  %-5s %s %9.4g MPa at element %d (%s; x %.2f, y %.2f, z %.2f m) in %s %d (%s%s%.4g "
             "km/h, road %s, lane %s)\n",
             comp_name[e->comp], kind_name[e->kind], e->v * 1e-6, m->elems[e->elem].id,
-            surf_name[e->surf], e->c[0], e->c[1], e->c[2], e->it + 1, row->speed_kmh, row->road,
-            sp->lane[row->lane].name);
+            surf_name[e->surf], e->c[0], e->c[1], e->c[2], sp->stream.on ? "lorry" : "case",
+            e->it + 1, sp->stream.on ? sp->stream.type[row->type].name : "",
+            sp->stream.on ? " at " : "", row->speed_kmh, row->road, sp->lane[row->lane].name);
   }
   for (int q = 0; q < sw->ndaf; q++) {
     long best = 0;
@@ -223,9 +347,10 @@ void psg_sweep_report(const gdr_model *m, const psg_spec *sp, const psg_result *
         best = k;
       }
     }
-    fprintf(log, "  DAF %s %s: largest %.4f in case %ld (%.4g km/h, road %s)\n",
-            sw->dafname[q].name, sw->dafname[q].qty, sw->daf[(size_t)best * sw->ndaf + q], best + 1,
-            sw->row[best].speed_kmh, sw->row[best].road);
+    fprintf(log, "  DAF %s %s: largest %.4f in %s %ld (%.4g km/h, road %s)\n",
+            sw->dafname[q].name, sw->dafname[q].qty, sw->daf[(size_t)best * sw->ndaf + q],
+            sp->stream.on ? "lorry" : "case", best + 1, sw->row[best].speed_kmh,
+            sw->row[best].road);
   }
   double tmin = HUGE_VAL, tmax = 0.0;
   for (long k = 0; k < sw->ncase; k++) {

@@ -303,8 +303,15 @@ static const gdr_procedure proc_passage = {
     passage_run,    passage_write,
     passage_report, passage_destroy, passage_plan};
 
-static const gdr_procedure *const table[] = {&proc_static, &proc_frequency, &proc_vbi,
-                                             &proc_vbi_sweep, &proc_passage, NULL};
+static const gdr_procedure proc_traffic = {
+    "TRAFFIC",      "a stream of lorries, each crossing alone: stresses and fatigue damage",
+    NULL,           passage_modes_from,
+    passage_run,    passage_write,
+    passage_report, passage_destroy, passage_plan};
+
+static const gdr_procedure *const table[] = {&proc_static,    &proc_frequency, &proc_vbi,
+                                             &proc_vbi_sweep, &proc_passage,   &proc_traffic,
+                                             NULL};
 
 const gdr_procedure *const *gdr_procedures(void) { return table; }
 

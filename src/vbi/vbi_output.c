@@ -16,7 +16,7 @@ static int cmp_double(const void *a, const void *b)
   return (x > y) - (x < y);
 }
 
-void gdr_vbi_stats(int n, const double *x, double *mean, double *std, double *cov, double *p95)
+void gdr_vbi_stats(int n, double *x, double *mean, double *std, double *cov, double *p95)
 {
   double s = 0.0;
   for (int i = 0; i < n; i++) {
@@ -29,18 +29,15 @@ void gdr_vbi_stats(int n, const double *x, double *mean, double *std, double *co
   *mean = m;
   *std = n > 1 ? sqrt(v / (n - 1)) : 0.0;
   *cov = m != 0.0 ? *std / m : NAN;
-  double tmp[1024];
-  int k = n < 1024 ? n : 1024;
-  memcpy(tmp, x, sizeof(double) * (size_t)k);
-  qsort(tmp, (size_t)k, sizeof(double), cmp_double);
-  if (k == 0) {
+  if (n == 0) {
     *p95 = NAN;
     return;
   }
-  double h = 0.95 * (k - 1);
+  qsort(x, (size_t)n, sizeof(double), cmp_double);
+  double h = 0.95 * (n - 1);
   int lo = (int)floor(h);
-  int hi = lo + 1 < k ? lo + 1 : lo;
-  *p95 = tmp[lo] + (h - lo) * (tmp[hi] - tmp[lo]);
+  int hi = lo + 1 < n ? lo + 1 : lo;
+  *p95 = x[lo] + (h - lo) * (x[hi] - x[lo]);
 }
 
 static void path_in(char *buf, size_t len, const char *dir, const char *name)

@@ -18,8 +18,8 @@
 
 #define STR_(x) #x
 #define STR(x) STR_(x)
-#define SPEED_DEFAULT 80.0  /* [km/h] */
-#define SPEED_FLOOR 10.0    /* default lower bound of the speeds [km/h] */
+#define SPEED_DEFAULT 80.0 /* [km/h] */
+#define SPEED_FLOOR 10.0   /* default lower bound of the speeds [km/h] */
 #define NOLIM 1, 0
 
 const gdr_param_spec psg_traffic_params[] = {
@@ -36,8 +36,8 @@ const gdr_param_spec psg_traffic_params[] = {
     [PSG_TP_FLOW] = {"FLOW", GDR_PK_REAL, GDR_PF_GT_MIN, 0, 1e5, NULL, "1/h", "- (with DURATION)",
                      "lorries an hour; with DURATION instead of LORRIES: round(FLOW x DURATION) "
                      "lorries"},
-    [PSG_TP_DURATION] = {"DURATION", GDR_PK_REAL, GDR_PF_GT_MIN, 0, 1e5, NULL, "h",
-                         "- (with FLOW)", "hours of traffic at FLOW"},
+    [PSG_TP_DURATION] = {"DURATION", GDR_PK_REAL, GDR_PF_GT_MIN, 0, 1e5, NULL, "h", "- (with FLOW)",
+                         "hours of traffic at FLOW"},
     [PSG_TP_SPEED] = {"SPEED", GDR_PK_REAL, GDR_PF_GT_MIN, 0, GDR_PASSAGE_MAX_SPEED_KMH, NULL,
                       "km/h", STR(SPEED_DEFAULT), "mean speed of the lorries"},
     [PSG_TP_SPEED_SD] = {"SPEED SD", GDR_PK_REAL, 0, 0, GDR_PASSAGE_MAX_SPEED_KMH, NULL, "km/h",
@@ -54,8 +54,7 @@ const gdr_param_spec psg_traffic_params[] = {
     [PSG_TP_LANE] = {"LANE", GDR_PK_NAME, 0, NOLIM, NULL, NULL, "0",
                      "the lane every lorry drives: a *LANE (NAME=), or the centre y [m] of a "
                      "straight lane along x"},
-    [PSG_TP_LORRY_MODEL] = {"LORRY MODEL", GDR_PK_WORD, 0, NOLIM, "DYNAMIC|FORCES", NULL,
-                            "DYNAMIC",
+    [PSG_TP_LORRY_MODEL] = {"LORRY MODEL", GDR_PK_WORD, 0, NOLIM, "DYNAMIC|FORCES", NULL, "DYNAMIC",
                             "MODEL=FLM4: DYNAMIC, pitching bodies on suspended axles (the "
                             "suspension of girder's HGV decks scaled to each axle's load); "
                             "FORCES, a constant force per axle"},
@@ -82,8 +81,7 @@ static int stream_vehicles(const gdr_deck *d, const gdr_deck_card *c, psg_stream
     }
     int vc = psg_find_card(d, "VEHICLE", v[0].text);
     if (vc < 0) {
-      return gdr_deck_error(d, dl->file, dl->line, c->keyword, "unknown vehicle '%s'",
-                            v[0].text);
+      return gdr_deck_error(d, dl->file, dl->line, c->keyword, "unknown vehicle '%s'", v[0].text);
     }
     gdr_vehicle *veh = &st->veh[i];
     GDR_CALL(gdr_vbi_deck_vehicle(d, vc, veh));
@@ -174,8 +172,8 @@ static int stream_draw(const gdr_deck *d, const gdr_deck_card *c, const gdr_para
   if (by_flow && !(floor(s.flow * s.duration + 0.5) >= 1.0 &&
                    floor(s.flow * s.duration + 0.5) <= PSG_STREAM_MAXLORRIES)) {
     return gdr_deck_error(d, c->file, c->line, c->keyword,
-                          "FLOW x DURATION gives %.0f lorries: 1 ... %d", floor(s.flow * s.duration + 0.5),
-                          PSG_STREAM_MAXLORRIES);
+                          "FLOW x DURATION gives %.0f lorries: 1 ... %d",
+                          floor(s.flow * s.duration + 0.5), PSG_STREAM_MAXLORRIES);
   }
   s.speed_mean = st->speed_kmh / GDR_KMH;
   s.speed_sd = st->speed_sd_kmh / GDR_KMH;

@@ -1861,7 +1861,7 @@ START_TEST(test_keyword_specs)
       ck_assert_msg(strstr(doc, row), "%s is not in docs/passage.md or docs/fatigue.md", row);
     }
   }
-  ck_assert_int_eq(n, 6);
+  ck_assert_int_eq(n, 7);
   ck_assert_ptr_null(names[n]);
   free(doc);
 }

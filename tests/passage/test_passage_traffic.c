@@ -1,0 +1,266 @@
+/* test_passage_traffic.c — *TRAFFIC (input/verification/traffic-vehicles.inp):
+ *  - every lorry of the 8-lorry stream of step 2 run again as a *PASSAGE step of its own (a deck
+ *    written from the stream's model: its vehicle, its speed and its road seed from lorries.csv,
+ *    printed to every digit): the lorry's row holds that step's DAFs and extremes with their
+ *    elements and surfaces, and its damage at the monitor, to the printed digits;
+ *  - the damage of every element surface and of the monitor is the sum of the lorries' own, the
+ *    damage by lorry type (damage_types.csv) the sum over that type's lorries with shares adding
+ *    up to 1, and damage_life the mean damage of a lorry times the lorries of the design life;
+ *  - traffic_stats.csv counts each type's lorries as lorries.csv does;
+ *  - the FLM4 step of the deck draws its five lorries, and EN 1991-2's form of the step (the
+ *    *TRAFFIC card with 1,000 lorries) reads. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../testutil.h"
+
+#define DECK "input/verification/traffic-vehicles.inp"
+#define NLORRY 8
+
+static const char *stream_out, *alone_out;
+
+static const char *run(const char *tag, const char *deck)
+{
+  const char *dir = tu_scratch_dir(tag);
+  char *out = tu_keep(malloc(strlen(dir) + 8)), args[2400], *log = NULL;
+  sprintf(out, "%s/out", dir);
+  snprintf(args, sizeof args, "run %s -o %s", deck, out);
+  int st = tu_run_girder(args, &log);
+  ck_assert_msg(st == 0, "exit %d:\n%s", st, log);
+  free(log);
+  return out;
+}
+
+static void read_csv(const char *out, int step, const char *file, tu_csv *c)
+{
+  char path[1400];
+  snprintf(path, sizeof path, "%s/step-%d/%s", out, step, file);
+  ck_assert_msg(tu_csv_read(path, c) >= 0, "cannot read %s", path);
+}
+
+static const char *cell(const tu_csv *c, int r, const char *col)
+{
+  int k = tu_csv_col(c, col);
+  ck_assert_msg(k >= 0, "no column %s", col);
+  return c->text[(size_t)r * c->ncols + k];
+}
+
+/* the stream, then each of its lorries alone (steps 2 ... NLORRY + 1) */
+static void run_both(void)
+{
+  if (alone_out) {
+    return;
+  }
+  stream_out = run("traffic-stream", DECK);
+  tu_csv lo;
+  read_csv(stream_out, 2, "lorries.csv", &lo);
+  ck_assert_int_eq(lo.nrows, NLORRY);
+  char *text = tu_read_file(DECK, NULL);
+  char *step = strstr(text, "*STEP, NAME=MODES");
+  ck_assert_ptr_nonnull(step);
+  *step = '\0';
+  size_t cap = strlen(text) + 16384;
+  char *deck = malloc(cap);
+  int n = snprintf(deck, cap, "%s", text);
+  for (int k = 0; k < NLORRY; k++) {
+    n += snprintf(deck + n, cap - (size_t)n, "*ROAD, NAME=R%d, CLASS=B, SEED=%s\n", k + 1,
+                  cell(&lo, k, "seed"));
+  }
+  n += snprintf(deck + n, cap - (size_t)n, "*STEP, NAME=MODES\n*FREQUENCY\n20\n*END STEP\n");
+  for (int k = 0; k < NLORRY; k++) {
+    n += snprintf(deck + n, cap - (size_t)n,
+                  "*STEP, NAME=LORRY%d\n*PASSAGE, FREQUENCY=MODES, COUPLING=SHELL, OUTPUT "
+                  "INTERVAL=0, ROAD=R%d\n%s, %s, 0.0, LF\n*PASSAGE MONITOR\n"
+                  "BF_MID, ELEMENT AT, 19.5, -1.5, -2.275, BOTTOM\n"
+                  "*FATIGUE, DETAIL=CUBIC, ELSET=BOTTOM_FLANGE, COMPONENT=SXX, SURFACES=BOTTOM\n"
+                  "*END STEP\n",
+                  k + 1, k + 1, cell(&lo, k, "type"), cell(&lo, k, "speed_kmh"));
+  }
+  tu_csv_free(&lo);
+  const char *dir = tu_scratch_dir("traffic-alone");
+  char path[1200];
+  snprintf(path, sizeof path, "%s/alone.inp", dir);
+  ck_assert_int_eq(tu_write_file(path, deck), 0);
+  free(deck);
+  free(text);
+  alone_out = run("traffic-alone", tu_keep(strdup(path)));
+}
+
+static void same(double a, double b, double tol, const char *what, int k)
+{
+  ck_assert_msg(fabs(a - b) <= tol * fmax(fabs(a), fabs(b)),
+                "lorry %d, %s: stream %.12g, alone %.12g", k + 1, what, a, b);
+}
+
+START_TEST(test_rows_equal_own_steps)
+{
+  run_both();
+  tu_csv lo;
+  read_csv(stream_out, 2, "lorries.csv", &lo);
+  for (int k = 0; k < NLORRY; k++) {
+    tu_csv daf, ex, fat;
+    read_csv(alone_out, k + 2, "daf.csv", &daf);
+    read_csv(alone_out, k + 2, "extremes.csv", &ex);
+    read_csv(alone_out, k + 2, "fatigue.csv", &fat);
+    for (int r = 0; r < daf.nrows; r++) {
+      char col[160];
+      snprintf(col, sizeof col, "daf_%s_%s", cell(&daf, r, "monitor"), cell(&daf, r, "quantity"));
+      same(tu_csv_get(&lo, k, col), tu_csv_get(&daf, r, "daf"), 1e-8, col, k);
+    }
+    for (int r = 0; r < ex.nrows; r++) {
+      char col[160];
+      snprintf(col, sizeof col, "%s_%s_pa", cell(&ex, r, "quantity"), cell(&ex, r, "kind"));
+      same(tu_csv_get(&lo, k, col), tu_csv_get(&ex, r, "value_pa"), 1e-8, col, k);
+      snprintf(col, sizeof col, "%s_%s_element", cell(&ex, r, "quantity"), cell(&ex, r, "kind"));
+      ck_assert_int_eq((int)tu_csv_get(&lo, k, col), (int)tu_csv_get(&ex, r, "element"));
+    }
+    ck_assert_str_eq(cell(&fat, 0, "monitor"), "BF_MID");
+    same(tu_csv_get(&lo, k, "damage_BF_MID"), tu_csv_get(&fat, 0, "damage"), 1e-8, "damage", k);
+    ck_assert_double_gt(tu_csv_get(&fat, 0, "damage"), 0.0);
+    tu_csv_free(&daf);
+    tu_csv_free(&ex);
+    tu_csv_free(&fat);
+  }
+  tu_csv_free(&lo);
+}
+END_TEST
+
+/* the stream's damage: sums over its lorries, by type, scaled to the life */
+START_TEST(test_damage_sums)
+{
+  run_both();
+  tu_csv lo, dm, ty, fat;
+  read_csv(stream_out, 2, "lorries.csv", &lo);
+  read_csv(stream_out, 2, "damage.csv", &dm);
+  read_csv(stream_out, 2, "damage_types.csv", &ty);
+  read_csv(stream_out, 2, "fatigue.csv", &fat);
+  ck_assert_int_eq(dm.nrows, 240);
+  double *sum = calloc((size_t)dm.nrows, sizeof(double)), *by[2];
+  by[0] = calloc((size_t)dm.nrows, sizeof(double));
+  by[1] = calloc((size_t)dm.nrows, sizeof(double));
+  double mon[2] = {0, 0};
+  for (int k = 0; k < NLORRY; k++) {
+    const int t = strcmp(cell(&lo, k, "type"), "HGV40") == 0 ? 0 : 1;
+    tu_csv a;
+    read_csv(alone_out, k + 2, "damage.csv", &a);
+    for (int r = 0; r < dm.nrows; r++) {
+      ck_assert_int_eq((int)tu_csv_get(&a, r, "element"), (int)tu_csv_get(&dm, r, "element"));
+      sum[r] += tu_csv_get(&a, r, "damage");
+      by[t][r] += tu_csv_get(&a, r, "damage");
+    }
+    tu_csv_free(&a);
+    mon[t] += tu_csv_get(&lo, k, "damage_BF_MID");
+  }
+  for (int r = 0; r < dm.nrows; r++) {
+    same(tu_csv_get(&dm, r, "damage"), sum[r], 1e-8, "element damage", r);
+    same(tu_csv_get(&dm, r, "damage_life"), sum[r] / NLORRY * 5e5 * 100.0, 1e-8, "life", r);
+  }
+  same(tu_csv_get(&fat, 0, "damage"), mon[0] + mon[1], 1e-8, "monitor damage", 0);
+  /* damage_types.csv: per type the monitor, then the 5 worst element surfaces */
+  ck_assert_int_eq(ty.nrows, 2 * 6);
+  double share[6] = {0};
+  for (int r = 0; r < ty.nrows; r++) {
+    const int t = strcmp(cell(&ty, r, "type"), "HGV40") == 0 ? 0 : 1;
+    ck_assert_int_eq(t, r / 6);
+    double want;
+    if (r % 6 == 0) {
+      ck_assert_str_eq(cell(&ty, r, "monitor"), "BF_MID");
+      want = mon[t];
+    } else {
+      const int id = (int)tu_csv_get(&ty, r, "element");
+      int row = -1;
+      for (int q = 0; q < dm.nrows; q++) {
+        if ((int)tu_csv_get(&dm, q, "element") == id) {
+          row = q;
+        }
+      }
+      ck_assert_int_ge(row, 0);
+      want = by[t][row];
+    }
+    same(tu_csv_get(&ty, r, "damage"), want, 1e-8, "damage by type", r);
+    share[r % 6] += tu_csv_get(&ty, r, "share");
+  }
+  for (int j = 0; j < 6; j++) {
+    ck_assert_double_eq_tol(share[j], 1.0, 1e-9);
+  }
+  free(sum);
+  free(by[0]);
+  free(by[1]);
+  tu_csv_free(&lo);
+  tu_csv_free(&dm);
+  tu_csv_free(&ty);
+  tu_csv_free(&fat);
+}
+END_TEST
+
+/* traffic_stats.csv counts each type's lorries; the FLM4 step draws FLM4's lorries */
+START_TEST(test_stats_and_flm4)
+{
+  run_both();
+  tu_csv lo, st, f4;
+  read_csv(stream_out, 2, "lorries.csv", &lo);
+  read_csv(stream_out, 2, "traffic_stats.csv", &st);
+  read_csv(stream_out, 3, "lorries.csv", &f4);
+  int n[2] = {0, 0};
+  for (int k = 0; k < lo.nrows; k++) {
+    n[strcmp(cell(&lo, k, "type"), "HGV40") == 0 ? 0 : 1]++;
+    const double v = tu_csv_get(&lo, k, "speed_kmh");
+    ck_assert(v >= 40.0 && v <= 100.0);
+  }
+  for (int r = 0; r < st.nrows; r++) {
+    ck_assert_int_eq((int)tu_csv_get(&st, r, "lorries"),
+                     n[strcmp(cell(&st, r, "type"), "HGV40") == 0 ? 0 : 1]);
+  }
+  ck_assert_int_eq(f4.nrows, 30);
+  for (int k = 0; k < f4.nrows; k++) {
+    ck_assert_int_eq(strncmp(cell(&f4, k, "type"), "FLM4-", 5), 0);
+  }
+  tu_csv_free(&lo);
+  tu_csv_free(&st);
+  tu_csv_free(&f4);
+  /* EN 1991-2's form of the step, as written */
+  const char *dir = tu_scratch_dir("traffic-form");
+  char path[1200], args[1400], *log = NULL;
+  snprintf(path, sizeof path, "%s/form.inp", dir);
+  char *text = tu_read_file(DECK, NULL);
+  char *step = strstr(text, "*STEP, NAME=MODES");
+  ck_assert_ptr_nonnull(step);
+  *step = '\0';
+  size_t cap = strlen(text) + 2048;
+  char *deck = malloc(cap);
+  snprintf(deck, cap,
+           "%s*STEP, NAME=MODES\n*FREQUENCY\n20\n*END STEP\n*STEP, NAME=FLM4\n"
+           "*TRAFFIC, FREQUENCY=MODES, MODEL=FLM4, COMPOSITION=LONG DISTANCE, LORRIES=1000, "
+           "SPEED=80.0,\n  SPEED SD=10.0, ROAD=ISO_B, SEED=1, LANE=LF\n"
+           "*FATIGUE, DETAIL=D71, ELSET=BOTTOM_FLANGE, COMPONENT=SXX, SURFACES=BOTTOM\n"
+           "*END STEP\n",
+           text);
+  ck_assert_int_eq(tu_write_file(path, deck), 0);
+  snprintf(args, sizeof args, "check %s", path);
+  int rc = tu_run_girder(args, &log);
+  ck_assert_msg(rc == 0, "exit %d:\n%s", rc, log);
+  free(log);
+  free(deck);
+  free(text);
+}
+END_TEST
+
+static Suite *traffic_suite(void)
+{
+  Suite *s = suite_create("passage_traffic");
+  TCase *tc = tcase_create("traffic");
+  tcase_set_timeout(tc, 600);
+  tcase_add_test(tc, test_rows_equal_own_steps);
+  tcase_add_test(tc, test_damage_sums);
+  tcase_add_test(tc, test_stats_and_flm4);
+  suite_add_tcase(s, tc);
+  return s;
+}
+
+int main(void)
+{
+  Suite *suites[] = {traffic_suite(), NULL};
+  return tu_run_suites(suites);
+}

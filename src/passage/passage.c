@@ -1455,7 +1455,14 @@ int psg_crossing(const gdr_model *m, const psg_spec *sp, const gdr_modal_result 
   GDR_CALL(modal_histories(sp, modes, w, r));
   GDR_CALL(check_modal(M, w->nt, w->Q, w->Qs, r->t));
   mon_map mm[PSG_MAXMON];
-  GDR_CALL(envelope(m, sp, w, r, mm));
+  if (sp->envelope) {
+    GDR_CALL(envelope(m, sp, w, r, mm));
+  } else {
+    double tenv = gdr_timing_now();
+    GDR_CALL(psg_monitors_alloc(m, sp, w, r, mm));
+    GDR_CALL(psg_monitor_stresses(sp, w, r, mm));
+    r->t_envelope = gdr_timing_now() - tenv;
+  }
   GDR_CALL(psg_histories(m, sp, modes, &vr, w, r, mm));
   r->min_force = vr.min_force;
   r->contact_lost = vr.contact_lost;
@@ -1506,6 +1513,12 @@ void psg_crossing_free(work *w, psg_result *r)
  * amplification factors. */
 void psg_summarise(const gdr_model *m, const psg_spec *sp, psg_result *r)
 {
+  r->daf_w = r->w_mid_static != 0 ? r->w_mid_max / r->w_mid_static : 0.0;
+  r->daf_beam = r->beam_w_static > 0 ? r->beam_w_max / r->beam_w_static : 0.0;
+  if (!sp->envelope) { /* no extremes without the envelope */
+    r->daf_s = 0.0;
+    return;
+  }
   int n = 0;
   for (int c = 0; c < 6; c++) {
     for (int kind = 0; kind < 2; kind++) {
@@ -1538,9 +1551,7 @@ void psg_summarise(const gdr_model *m, const psg_spec *sp, psg_result *r)
   for (int i = 0; i < n; i++) {
     psg_elem_centroid(m, r->ex[i].elem, r->ex[i].c);
   }
-  r->daf_w = r->w_mid_static != 0 ? r->w_mid_max / r->w_mid_static : 0.0;
   r->daf_s = r->sx_peak_static > 0 ? r->ex[0].v / r->sx_peak_static : 0.0;
-  r->daf_beam = r->beam_w_static > 0 ? r->beam_w_max / r->beam_w_static : 0.0;
 }
 
 /* ------------------------------------------------------------------ the step */

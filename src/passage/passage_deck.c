@@ -64,6 +64,7 @@ enum {
   PP_DT,
   PP_FREE,
   PP_APPROACH,
+  PP_ENVELOPE,
   PP_COUNT
 };
 
@@ -128,6 +129,10 @@ static const gdr_param_spec p_passage[] = {
                  "free vibration after the last axle leaves the span"},
     [PP_APPROACH] = {"APPROACH", GDR_PK_REAL, 0, 0, NOMAX, NULL, "m",
                      PSG_STR(PSG_APPROACH_DEFAULT), "road driven before the span"},
+    [PP_ENVELOPE] = {"ENVELOPE", GDR_PK_WORD, 0, NOLIM, "YES|NO", NULL, "YES",
+                     "YES: the stress envelope of every element (envelope.vtu, extremes, frames, "
+                     "*FATIGUE of an element set); NO: the monitors' histories only, for long "
+                     "fatigue streams at a few details"},
     [PP_COUNT] = END,
 };
 
@@ -586,6 +591,10 @@ static int parse_settings(const gdr_deck *d, const gdr_model *m, const gdr_deck_
   sp->dt = real_or(&v[PP_DT], PSG_DT_DEFAULT);
   sp->free_time = real_or(&v[PP_FREE], PSG_FREE_DEFAULT);
   sp->approach = real_or(&v[PP_APPROACH], PSG_APPROACH_DEFAULT);
+  sp->envelope = !(v[PP_ENVELOPE].given && v[PP_ENVELOPE].integer == 1);
+  if (!sp->envelope) {
+    sp->out_interval = 0.0; /* frames are the envelope's */
+  }
   sp->beam_modes = v[PP_BEAM_MODES].given ? v[PP_BEAM_MODES].integer : PSG_BEAM_MODES_DEFAULT;
   sp->track = real_or(&v[PP_TRACK], PSG_TRACK_DEFAULT);
   /* the words' order in the table is that of the enums (the first is the default) */
@@ -668,6 +677,9 @@ static int check_relevance(const gdr_deck *d, const gdr_deck_card *c, const gdr_
   } else if (v[PP_BRIDGE].given && shell) {
     why = "BRIDGE= applies to COUPLING=BEAM only (COUPLING=SHELL runs the VBI on the shell "
           "modes)";
+  } else if (!sp->envelope && (v[PP_OUTPUT_INTERVAL].given || v[PP_EXTREMES_EXCLUDE].given)) {
+    why = "ENVELOPE=NO computes the monitors only: OUTPUT INTERVAL= and EXTREMES EXCLUDE= apply "
+          "to the envelope";
   } else if (v[PP_BEAM_MODES].given && (shell || v[PP_BRIDGE].given)) {
     why = "BEAM MODES= applies to the beam derived from the shell (COUPLING=BEAM without "
           "BRIDGE=; a *BRIDGE BEAM gives its own MODES)";
@@ -1300,6 +1312,13 @@ int psg_parse(const gdr_deck *d, const gdr_model *m, int step, psg_spec *sp)
     }
   }
   sp->fat.crossings = psg_ncase(sp) > 0 ? (double)psg_ncase(sp) : 1.0;
+  if (!sp->envelope && sp->fat.on && sp->fat.elset >= 0) {
+    const gdr_deck_card *fc = &d->cards[sp->fat.card];
+    return gdr_deck_error(d, fc->file, fc->line, fc->keyword,
+                          "ELSET=%s: the damage of an element set is counted in the stress "
+                          "envelope, and the step has ENVELOPE=NO (the monitors only)",
+                          m->elsets[sp->fat.elset].name);
+  }
   return 0;
 }
 

@@ -476,6 +476,46 @@ int psg_monitors_alloc(const gdr_model *m, const psg_spec *sp, const work *w, ps
   return 0;
 }
 
+int psg_monitor_stresses(const psg_spec *sp, const work *w, psg_result *r, const mon_map *mm)
+{
+  const gdr_modalstress *ms = w->ms;
+  const int nlive = ms->nlive;
+  functional fn = {malloc(sizeof(double) * (size_t)w->M),
+                   calloc((size_t)w->nfield + 1, sizeof(double)),
+                   malloc(sizeof(double) * (size_t)w->nt)};
+  int rc = 0;
+  GDR_CHECK_GOTO(rc, done, fn.aphi && fn.ar && fn.hist, GDR_ERR_NOMEM,
+                 "*PASSAGE: out of memory");
+  for (int k = 0; k < sp->nmon; k++) {
+    if (sp->mon[k].kind != PSG_MON_ELEMENT) {
+      continue;
+    }
+    double *o = r->mon + mm[k].col;
+    for (int c = 0; c < 6; c++) {
+      const int l = ms->live[mm[k].row + c];
+      for (int j = 0; j < w->M; j++) {
+        fn.aphi[j] = l >= 0 ? w->S[(size_t)j * nlive + l] : 0.0;
+      }
+      for (int f = 0; f < w->nfield && sp->correction; f++) {
+        fn.ar[f] = l >= 0 ? psg_corr_at(&w->cs, f, l) : 0.0;
+      }
+      functional_history(w, fn.aphi, fn.ar, 1, sp->correction, fn.hist);
+      for (long n = 0; n < w->nt; n++) {
+        o[(size_t)n * r->nmoncol + c] = fn.hist[n];
+      }
+    }
+    for (long n = 0; n < w->nt; n++) {
+      double *v = o + (size_t)n * r->nmoncol;
+      v[6] = gdr_mises(v);
+    }
+  }
+done:
+  free(fn.aphi);
+  free(fn.ar);
+  free(fn.hist);
+  return rc;
+}
+
 int psg_histories(const gdr_model *m, const psg_spec *sp, const gdr_modal_result *modes,
                   const gdr_vbi_result *vr, const work *w, psg_result *r, const mon_map *mm)
 {
@@ -494,7 +534,9 @@ int psg_histories(const gdr_model *m, const psg_spec *sp, const gdr_modal_result
     beam_deflection(w, r, vr);
   }
   daf_significance(r);
-  peak_sx_static(m, sp, w, r, &fn);
+  if (sp->envelope) {
+    peak_sx_static(m, sp, w, r, &fn);
+  }
   monitor_names(sp, r, mm);
   GDR_CALL_GOTO(rc, done, contact_histories(sp, w, r));
 done:

@@ -139,6 +139,8 @@ typedef struct psg_spec {
                                       wheels (the residual flexibility; RESIDUAL=YES) [-] */
   double corr_tol;                 /* correction fields: rows below tol x their peak left out [-] */
   double out_interval;             /* frame interval, 0 = no frames [s] */
+  int envelope;                    /* 1: the stress envelope of every element; 0: the monitors'
+                                      histories only (ENVELOPE=NO) [-] */
   int loaded_elset;                /* loaded elements, -1 = top surface of the deck [-] */
   int ex_elset;                    /* elements left out of the extremes, -1 = none [-] */
   psg_fatigue fat;                 /* *FATIGUE (fat.on = 0: none) [-] */
@@ -390,6 +392,8 @@ typedef struct psg_case_row {
   psg_extreme ex[PSG_NEXTREME];  /* its extremes (it: the case's time index) */
   double t_ex[PSG_NEXTREME];     /* time of each extreme on the case's time axis [s] */
   double wall_s;                 /* wall time of the crossing [s] */
+  long steps;                    /* time steps of the crossing (from the step before the first
+                                    axle reaches the deck to the end) [-] */
 } psg_case_row;
 
 /* A sweep's results: its cases' rows and DAFs (the envelope over the cases is psg_result's, its

@@ -506,14 +506,16 @@ static int summary_cols(const out_ctx *o, sum_col *c)
     COL("w_mid_beam_static_m", r->beam_w_static, 0);
     COL("daf_w_beam", r->daf_beam, 0);
   }
-  const psg_extreme *sx = &r->ex[0]; /* the max of sigma_x */
-  COL("sxx_max_pa", sx->v, 0);
-  COL("sxx_max_element", (double)o->m->elems[sx->elem].id, 1);
-  COL("sxx_max_static_pa", r->sx_peak_static, 0);
-  COL("daf_sxx", r->daf_s, 0);
+  const psg_extreme *sx = &r->ex[0]; /* the max of sigma_x (ENVELOPE=NO: none) */
+  if (o->sp->envelope) {
+    COL("sxx_max_pa", sx->v, 0);
+    COL("sxx_max_element", (double)o->m->elems[sx->elem].id, 1);
+    COL("sxx_max_static_pa", r->sx_peak_static, 0);
+    COL("daf_sxx", r->daf_s, 0);
+  }
   COL("steps", (double)r->nt, 0);
   COL("t_setup_s", r->t_setup, 0);
-  COL("t_envelope_s", r->t_envelope, 0);
+  COL(o->sp->envelope ? "t_envelope_s" : "t_monitors_s", r->t_envelope, 0);
 #undef COL
   return n;
 }
@@ -680,7 +682,10 @@ int gdr_passage_step_write(const gdr_passage_step *s, const char *stepdir)
   mesh g;
   GDR_CALL(mesh_make(s->model, &g));
   int rc = 0;
-  GDR_CALL_GOTO(rc, done, write_envelope(stepdir, &o, &g));
+  const int env = s->sp->envelope; /* ENVELOPE=NO: no envelope, extremes or frames */
+  if (env) {
+    GDR_CALL_GOTO(rc, done, write_envelope(stepdir, &o, &g));
+  }
   if (s->sw) { /* a sweep: its tables, the lanes, the monitors' places and the summed damage */
     GDR_CALL_GOTO(rc, done, psg_sweep_write(stepdir, s->model, s->sp, &s->r, s->sw));
     GDR_CALL_GOTO(rc, done, write_places(stepdir, &o));
@@ -690,10 +695,12 @@ int gdr_passage_step_write(const gdr_passage_step *s, const char *stepdir)
   }
   GDR_CALL_GOTO(rc, done, write_frames(stepdir, &o, &g));
   GDR_CALL_GOTO(rc, done, write_monitors(stepdir, &o));
-  GDR_CALL_GOTO(rc, done,
-                psg_write_csv(stepdir, "extremes.csv",
-                          "quantity,kind,value_pa,element,surface,t_s,x_front_m,x_m,y_m,z_m",
-                          0, extreme_rows, &o));
+  if (env) {
+    GDR_CALL_GOTO(rc, done,
+                  psg_write_csv(stepdir, "extremes.csv",
+                                "quantity,kind,value_pa,element,surface,t_s,x_front_m,x_m,y_m,z_m",
+                                0, extreme_rows, &o));
+  }
   GDR_CALL_GOTO(rc, done, write_summary(stepdir, &o));
   GDR_CALL_GOTO(rc, done,
                 psg_write_csv(stepdir, "daf.csv",
@@ -814,7 +821,7 @@ void gdr_passage_step_report(const gdr_passage_step *s, double t_write_s, FILE *
             "has them all)\n", m->elsets[sp->ex_elset].name, m->elsets[sp->ex_elset].n,
             m->nelems);
   }
-  for (int i = 0; i < PSG_NEXTREME; i++) {
+  for (int i = 0; i < PSG_NEXTREME && sp->envelope; i++) {
     const psg_extreme *e = &r->ex[i];
     if (e->comp != 0 && e->comp != 5 && e->comp != 6) {
       continue; /* sigma_x, tau_xz and von Mises only */
@@ -827,14 +834,18 @@ void gdr_passage_step_report(const gdr_passage_step *s, double t_write_s, FILE *
             sp->named_lanes ? "s" : "x", r->xfront[e->it], sp->named_lanes ? " along lane " : "",
             sp->named_lanes ? sp->lane[sp->lane_of[0]].name : "");
   }
-  fprintf(log, "  sigma_x DAF at the peak element: %.4f (quasi-static %.4g MPa)\n", r->daf_s,
-          r->sx_peak_static * 1e-6);
+  if (sp->envelope) {
+    fprintf(log, "  sigma_x DAF at the peak element: %.4f (quasi-static %.4g MPa)\n", r->daf_s,
+            r->sx_peak_static * 1e-6);
+  } else {
+    fprintf(log, "  ENVELOPE=NO: the monitors' histories only (no envelope, no extremes)\n");
+  }
   report_dafs(r, log);
   psg_fatigue_report(m, sp, r, log);
   fprintf(log,
-          "  time [s]: VBI %.3f, setup %.3f, integration %.3f, stress envelope %.3f (cpu "
+          "  time [s]: VBI %.3f, setup %.3f, integration %.3f, stress %s %.3f (cpu "
           "%.3f), output %.3f; peak memory %.1f MiB\n",
-          r->t_vbi, r->t_setup, r->t_integrate, r->t_envelope, r->cpu_envelope, t_write_s,
+          r->t_vbi, r->t_setup, r->t_integrate, sp->envelope ? "envelope" : "monitors", r->t_envelope, r->cpu_envelope, t_write_s,
           gdr_timing_peak_rss_mib());
   if (sp->correction) {
     fprintf(log,

@@ -179,6 +179,7 @@ static int case_row(const psg_spec *cs, const psg_result *r, long k, long group,
   row->seed = row->random_road ? cs->road.seed : 0;
   row->lane = cs->lane_of[0];
   row->min_force = r->min_force;
+  row->steps = r->nt;
   row->contact_lost = r->contact_lost;
   row->daf_s = r->daf_s;
   row->type = cs->stream.on ? (int)group : -1;
@@ -273,7 +274,9 @@ static int sweep_case_run(const gdr_model *m, const psg_spec *sp, const gdr_moda
   psg_summarise(m, cs, r);
   GDR_CALL(psg_result_check(m, r));
   GDR_CALL(case_row(cs, r, k, group, real, sw));
-  env_fold(r, k, e);
+  if (sp->envelope) {
+    env_fold(r, k, e);
+  }
   if (sp->fat.on) {
     GDR_CALL(fatigue_fold(r, k, e));
   }
@@ -300,7 +303,9 @@ int psg_sweep_run(const gdr_model *m, const psg_spec *sp, const gdr_modal_result
   sw->ncase = ncase;
   sw->row = calloc((size_t)ncase, sizeof *sw->row);
   GDR_CHECK_GOTO(rc, done, sw->row, GDR_ERR_NOMEM, "*PASSAGE SWEEP: out of memory");
-  GDR_CALL_GOTO(rc, done, env_alloc(r->nrow, &e));
+  if (sp->envelope) {
+    GDR_CALL_GOTO(rc, done, env_alloc(r->nrow, &e));
+  }
   double t0 = gdr_timing_now();
   w->progress = NULL; /* the crossings' own phases stay quiet under the sweep's */
   gdr_progress_begin(progress, sp->stream.on ? "traffic: lorries" : "passage sweep: crossings",

@@ -117,6 +117,11 @@ static inline int psg_monitor_row(const psg_spec *sp, const gdr_modalstress *ms,
 int psg_monitors_alloc(const gdr_model *m, const psg_spec *sp, const work *w, psg_result *r,
                        mon_map *mm);
 
+/* ENVELOPE=NO: the element monitors' stress histories into their columns of r->mon (the modal
+ * part and the correction of each component, as the envelope's tiles compute them) and their
+ * von Mises stress (passage_hist.c). */
+int psg_monitor_stresses(const psg_spec *sp, const work *w, psg_result *r, const mon_map *mm);
+
 /* What follows from the modal coordinates besides the envelope (passage_hist.c). */
 int psg_histories(const gdr_model *m, const psg_spec *sp, const gdr_modal_result *modes,
                   const gdr_vbi_result *vr, const work *w, psg_result *r, const mon_map *mm);

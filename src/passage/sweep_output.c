@@ -37,7 +37,7 @@ static int nfat_cols(const sweep_ctx *o)
  * monitor and the largest of the set */
 static int nquantity(const sweep_ctx *o)
 {
-  return o->sw->ndaf + 1 + PSG_NEXTREME + 1 + nfat_cols(o);
+  return o->sw->ndaf + (o->sp->envelope ? 1 + PSG_NEXTREME : 0) + 1 + nfat_cols(o);
 }
 
 static double quantity(const sweep_ctx *o, long k, int q, char *name, size_t len,
@@ -51,6 +51,9 @@ static double quantity(const sweep_ctx *o, long k, int q, char *name, size_t len
     return sw->daf[(size_t)k * sw->ndaf + q];
   }
   q -= sw->ndaf;
+  if (!o->sp->envelope) {
+    q += 1 + PSG_NEXTREME; /* no sigma_x DAF nor extremes without the envelope */
+  }
   if (q == 0) {
     snprintf(name, len, "daf_sx_peak");
     return row->daf_s;
@@ -89,6 +92,18 @@ static int case_fields(gdr_csv *w, const sweep_ctx *o, const psg_case_row *row)
   return 0;
 }
 
+/* a case's sigma_x DAF and extremes with their elements and surfaces */
+static int case_extremes(gdr_csv *w, const sweep_ctx *o, const psg_case_row *row)
+{
+  GDR_CALL(gdr_csv_double(w, row->daf_s));
+  for (int i = 0; i < PSG_NEXTREME; i++) {
+    GDR_CALL(gdr_csv_double(w, row->ex[i].v));
+    GDR_CALL(gdr_csv_int(w, o->m->elems[row->ex[i].elem].id));
+    GDR_CALL(gdr_csv_str(w, surf_name[row->ex[i].surf]));
+  }
+  return 0;
+}
+
 /* a case's row: sweep.csv (case, group, speed, road, seed, lane, realisation) or lorries.csv
  * (lorry, type, speed, road, seed, lane, gross weight), then the quantities */
 static int sweep_rows(gdr_csv *w, const void *arg)
@@ -111,14 +126,12 @@ static int sweep_rows(gdr_csv *w, const void *arg)
       GDR_CALL(gdr_csv_int(w, row->real));
     }
     GDR_CALL(gdr_csv_doubles(w, sw->ndaf, sw->daf + (size_t)k * sw->ndaf));
-    GDR_CALL(gdr_csv_double(w, row->daf_s));
-    for (int i = 0; i < PSG_NEXTREME; i++) {
-      GDR_CALL(gdr_csv_double(w, row->ex[i].v));
-      GDR_CALL(gdr_csv_int(w, o->m->elems[row->ex[i].elem].id));
-      GDR_CALL(gdr_csv_str(w, surf_name[row->ex[i].surf]));
+    if (o->sp->envelope) {
+      GDR_CALL(case_extremes(w, o, row));
     }
     GDR_CALL(gdr_csv_double(w, row->min_force));
     GDR_CALL(gdr_csv_int(w, row->contact_lost));
+    GDR_CALL(gdr_csv_int(w, row->steps));
     for (int q = 0; q < nfat_cols(o); q++) {
       GDR_CALL(gdr_csv_double(w, q < o->r->nfat_mon ? row->mon_damage[q] : row->damage_max));
     }
@@ -142,14 +155,16 @@ static char *sweep_header(const sweep_ctx *o)
   for (int q = 0; q < sw->ndaf; q++) {
     n += snprintf(h + n, len - (size_t)n, ",daf_%s_%s", sw->dafname[q].name, sw->dafname[q].qty);
   }
-  n += snprintf(h + n, len - (size_t)n, ",daf_sx_peak");
-  for (int i = 0; i < PSG_NEXTREME; i++) {
+  if (o->sp->envelope) {
+    n += snprintf(h + n, len - (size_t)n, ",daf_sx_peak");
+  }
+  for (int i = 0; i < PSG_NEXTREME && o->sp->envelope; i++) {
     const psg_extreme *e = &sw->row[0].ex[i];
     const char *c = comp_name[e->comp], *k = kind_name[e->kind];
     n +=
         snprintf(h + n, len - (size_t)n, ",%s_%s_pa,%s_%s_element,%s_%s_surface", c, k, c, k, c, k);
   }
-  n += snprintf(h + n, len - (size_t)n, ",min_force_n,contact_lost");
+  n += snprintf(h + n, len - (size_t)n, ",min_force_n,contact_lost,steps");
   for (int q = 0; q < nfat_cols(o); q++) {
     n += snprintf(h + n, len - (size_t)n, ",damage_%s",
                   q < o->r->nfat_mon ? o->sp->mon[o->r->fat_mon[q]].name : "max");
@@ -293,9 +308,11 @@ int psg_sweep_write(const char *dir, const gdr_model *m, const psg_spec *sp, con
                          stream ? "type,lorries,quantity,unit,mean,sd,cov,p95"
                                 : "group,speed_kmh,road,seed,lane,cases,quantity,unit,mean,sd,cov,p95",
                          0, stats_rows, &o));
-  GDR_CALL(psg_write_csv(dir, "extremes.csv",
-                         "quantity,kind,value_pa,element,surface,case,t_s,x_m,y_m,z_m", 0,
-                         extreme_rows, &o));
+  if (sp->envelope) {
+    GDR_CALL(psg_write_csv(dir, "extremes.csv",
+                           "quantity,kind,value_pa,element,surface,case,t_s,x_m,y_m,z_m", 0,
+                           extreme_rows, &o));
+  }
   if (stream && sp->fat.on) {
     GDR_CALL(psg_write_csv(dir, "damage_types.csv",
                            "type,lorries,monitor,element,surface,damage,damage_life,share", 17,
@@ -326,7 +343,7 @@ void psg_sweep_report(const gdr_model *m, const psg_spec *sp, const psg_result *
             sw->ncase, s->nspeed > 0 ? s->nspeed : 1, s->nclass > 0 ? s->nclass : 1,
             s->nlane > 0 ? s->nlane : 1, s->nreal);
   }
-  for (int i = 0; i < PSG_NEXTREME; i++) {
+  for (int i = 0; i < PSG_NEXTREME && sp->envelope; i++) {
     const psg_extreme *e = &r->ex[i];
     if (e->comp != 0 && e->comp != 5 && e->comp != 6) {
       continue; /* sigma_x, tau_xz and von Mises only */

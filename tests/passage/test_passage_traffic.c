@@ -8,7 +8,8 @@
  *    up to 1, and damage_life the mean damage of a lorry times the lorries of the design life;
  *  - traffic_stats.csv counts each type's lorries as lorries.csv does;
  *  - the FLM4 step of the deck draws its five lorries, and EN 1991-2's form of the step (the
- *    *TRAFFIC card with 1,000 lorries) reads. */
+ *    *TRAFFIC card with 1,000 lorries) reads;
+ *  - ENVELOPE=NO (step 4) gives step 2's monitor DAFs and damage without the field output. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -213,7 +214,7 @@ START_TEST(test_stats_and_flm4)
     ck_assert_int_eq((int)tu_csv_get(&st, r, "lorries"),
                      n[strcmp(cell(&st, r, "type"), "HGV40") == 0 ? 0 : 1]);
   }
-  ck_assert_int_eq(f4.nrows, 30);
+  ck_assert_int_eq(f4.nrows, 12);
   for (int k = 0; k < f4.nrows; k++) {
     ck_assert_int_eq(strncmp(cell(&f4, k, "type"), "FLM4-", 5), 0);
   }
@@ -247,6 +248,51 @@ START_TEST(test_stats_and_flm4)
 }
 END_TEST
 
+/* ENVELOPE=NO (step 4, step 2's stream with the monitors only): the same monitor DAFs and
+ * damage, summed in another order (the monitors' histories without the tiles' dgemm), and no
+ * field output */
+START_TEST(test_monitors_only)
+{
+  run_both();
+  tu_csv a, b, fa, fb;
+  read_csv(stream_out, 2, "lorries.csv", &a);
+  read_csv(stream_out, 4, "lorries.csv", &b);
+  read_csv(stream_out, 2, "fatigue.csv", &fa);
+  read_csv(stream_out, 4, "fatigue.csv", &fb);
+  ck_assert_int_eq(b.nrows, NLORRY);
+  ck_assert_int_lt(tu_csv_col(&b, "sxx_max_pa"), 0);
+  int ndaf = 0;
+  for (int c = 0; c < b.ncols; c++) {
+    if (strncmp(b.header[c], "daf_", 4) == 0) {
+      for (int k = 0; k < NLORRY; k++) {
+        same(tu_csv_get(&b, k, b.header[c]), tu_csv_get(&a, k, b.header[c]), 1e-12, b.header[c],
+             k);
+      }
+      ndaf++;
+    }
+  }
+  ck_assert_int_eq(ndaf, 8); /* BF_MID's seven quantities and the midspan deflection */
+  for (int k = 0; k < NLORRY; k++) {
+    same(tu_csv_get(&b, k, "damage_BF_MID"), tu_csv_get(&a, k, "damage_BF_MID"), 1e-9, "damage",
+         k);
+  }
+  same(tu_csv_get(&fb, 0, "damage"), tu_csv_get(&fa, 0, "damage"), 1e-9, "monitor damage", 0);
+  same(tu_csv_get(&fb, 0, "damage_life"), tu_csv_get(&fa, 0, "damage_life"), 1e-9, "life", 0);
+  static const char *const absent[] = {"envelope.vtu", "extremes.csv", "damage.csv",
+                                       "damage.vtu", "hotspots.csv"};
+  for (int i = 0; i < 5; i++) {
+    char path[1400];
+    snprintf(path, sizeof path, "%s/step-4/%s", stream_out, absent[i]);
+    FILE *f = fopen(path, "r");
+    ck_assert_msg(f == NULL, "%s written with ENVELOPE=NO", absent[i]);
+  }
+  tu_csv_free(&a);
+  tu_csv_free(&b);
+  tu_csv_free(&fa);
+  tu_csv_free(&fb);
+}
+END_TEST
+
 static Suite *traffic_suite(void)
 {
   Suite *s = suite_create("passage_traffic");
@@ -255,6 +301,7 @@ static Suite *traffic_suite(void)
   tcase_add_test(tc, test_rows_equal_own_steps);
   tcase_add_test(tc, test_damage_sums);
   tcase_add_test(tc, test_stats_and_flm4);
+  tcase_add_test(tc, test_monitors_only);
   suite_add_tcase(s, tc);
   return s;
 }

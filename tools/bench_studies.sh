@@ -1,0 +1,92 @@
+#!/usr/bin/env bash
+# bench_studies.sh — studies on one passage set-up, on box40 (input/box40.inp's girder, 4,800
+# S4R, 15 modes, the correction on; its lorry in lane LF, 1.5 m right of the axis):
+#  1. sweep: a *PASSAGE SWEEP of 100 crossings with full envelopes (10 speeds 40 ... 130 km/h x
+#     classes A, B x 5 realisations);
+#  2. flm4-all: *TRAFFIC with N FLM4 lorries (long-distance mix, 80 +- 10 km/h, class B road),
+#     the damage of sigma_x at both faces of every element (*FATIGUE, ELSET=ALL, FACES);
+#  3. flm4-mon: the same stream with ENVELOPE=NO, the damage at the two monitors only.
+# For each: wall time, the set-up and crossing times the program prints, peak RSS; the crossings'
+# rate in row-steps per second (stress rows x time steps of all crossings / crossing time).
+# Usage: tools/bench_studies.sh [-n LORRIES] [-r REPEATS] [-b BUILD_DIR] [-c CASES]
+#   -n  lorries of the streams (default 1000)
+#   -r  runs per case (default 1: one run of case 2 takes minutes)
+#   -c  the cases to run, e.g. "sweep flm4-mon" (default all three)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+N=1000
+REP=1
+BUILD=build
+CASES="sweep flm4-all flm4-mon"
+while getopts "n:r:b:c:" opt; do
+  case $opt in
+  n) N=$OPTARG ;;
+  r) REP=$OPTARG ;;
+  b) BUILD=$OPTARG ;;
+  c) CASES=$OPTARG ;;
+  *) sed -n 2,16p "$0"; exit 1 ;;
+  esac
+done
+if [ "$BUILD" = build ]; then
+  tools/setup.sh build >/dev/null
+fi
+GIRDER=$BUILD/girder
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+model=$(sed -n '1,/^\*STEP, NAME=MODES/p' input/box40.inp | sed '$d')
+modes=$'*STEP, NAME=MODES\n*FREQUENCY\n20\n*END STEP'
+mon=$'*PASSAGE MONITOR\nBF_MID, ELEMENT AT, 20.0, -1.5, -2.275, BOTTOM\nW_MID, NODE AT, 20.0, 0.0, -2.275'
+traffic="*TRAFFIC, FREQUENCY=MODES, MODEL=FLM4, COMPOSITION=LONG DISTANCE, LORRIES=$N, SPEED=80.0,
+  SPEED SD=10.0, ROAD=ISO_B, SEED=1, LANE=LF"
+cat >"$tmp/sweep.inp" <<EOD
+$model
+*LANE, NAME=LF, OFFSET=-1.5
+$modes
+*STEP, NAME=SWEEP
+*PASSAGE, FREQUENCY=MODES, MODES=15, DAMPING=0.02, ROAD=ISO_B, OUTPUT INTERVAL=0
+HGV40, 80.0, 0.0, LF
+*PASSAGE SWEEP, REALISATIONS=5, SEED=1
+SPEED, 40.0, 130.0, 10.0
+CLASS, A, B
+$mon
+*END STEP
+EOD
+for f in all mon; do
+  fat="*FATIGUE, DETAIL=D71, ELSET=ALL, COMPONENT=SXX, SURFACES=FACES"
+  env=""
+  [ $f = mon ] && fat="*FATIGUE, DETAIL=D71, COMPONENT=SXX" && env=", ENVELOPE=NO"
+  cat >"$tmp/flm4-$f.inp" <<EOD
+$model
+*LANE, NAME=LF, OFFSET=-1.5
+$modes
+*STEP, NAME=FLM4
+$traffic$env
+$mon
+$fat
+*END STEP
+EOD
+done
+echo "$(nproc) cores; times in s, memory in MiB; $N lorries"
+printf "%-9s %-3s %6s %8s %8s %9s %9s %8s %7s\n" case run cases setup crossings per_case \
+  Mrowstep/s total rss
+for c in $CASES; do
+  for r in $(seq "$REP"); do
+    rm -rf "$tmp/out"
+    out=$(OMP_THREAD_LIMIT=2 /usr/bin/time -f "RSS %M WALL %e" "$GIRDER" run "$tmp/$c.inp" \
+      -o "$tmp/out" 2>&1)
+    # stress rows (18 per element) x the time steps of every crossing (the steps column)
+    rows=$(awk '/model:/ { print 18 * $4; exit }' <<<"$out")
+    [ "$c" = flm4-mon ] && rows=0 # no envelope: no stress rows
+    csv=$tmp/out/step-2/sweep.csv
+    [ -f "$csv" ] || csv=$tmp/out/step-2/lorries.csv
+    steps=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "steps") k = i }
+      NR > 1 { s += $k } END { print s }' "$csv")
+    echo "$out" | awk -v c="$c" -v r="$r" -v rows="$rows" -v steps="$steps" '
+      /crossings [0-9.]+ \(/ { gsub("\\(", ""); for (i = 1; i <= NF; i++) {
+          if ($i == "setup") s = $(i + 1); if ($i == "crossings") x = $(i + 1) } }
+      /sweep: [0-9]+ crossings|traffic: [0-9]+ lorries/ { n = $2 }
+      /^RSS/ { rss = $2 / 1024; wall = $4 }
+      END { printf "%-9s %-3s %6d %8.3f %8.2f %9.4f %9.0f %8.2f %7.1f\n", c, r, n, s, x, x / n,
+              rows * steps / x / 1e6, wall, rss }'
+  done
+done

@@ -4,11 +4,13 @@
  * envelope over the cases (with the case of every extreme) and, with *FATIGUE, the damage and
  * cycles summed over the cases (each case one crossing). */
 #include <math.h>
+#include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "girder/error.h"
 #include "girder/progress.h"
+#include "girder/threads.h"
 #include "girder/timing.h"
 #include "passage_fatigue.h"
 #include "passage_internal.h"
@@ -288,6 +290,143 @@ static int sweep_case_run(const gdr_model *m, const psg_spec *sp, const gdr_moda
   return 0;
 }
 
+/* case k failed: its context on the error chain */
+static int case_failed(int rc, const psg_spec *sp, const psg_spec *cs, long k, long ncase)
+{
+  return gdr_error_push(
+      rc, __func__, __FILE__, __LINE__, "%s %ld of %ld (%.4g km/h, road %s, seed %llu)",
+      sp->stream.on ? "*TRAFFIC: lorry" : "*PASSAGE SWEEP: case", k + 1, ncase,
+      cs->tr[0].speed * GDR_KMH, cs->has_road ? cs->road.name : "SMOOTH", cs->road.seed);
+}
+
+/* ENVELOPE=NO: cases 1 ... ncase-1 on the run's threads, each worker with its own copy of the
+ * work and the result (the set-up shared and only read, the crossing's arrays its own); a case
+ * stores its row and its monitors' cycles by its index, and they are folded in case order
+ * afterwards (fold_in_order), so the files are the same on any number of threads. */
+typedef struct case_job {
+  const gdr_model *m;
+  const psg_spec *sp;
+  const gdr_modal_result *modes;
+  work w;
+  psg_result r;
+  psg_spec *cs;
+  gdr_cycles (*cyc)[PSG_MAXMON]; /* ncase: each case's monitors' cycles (owned until folded) */
+  psg_sweep_result *sw;
+  gdr_progress *progress;
+  atomic_long *next;
+  atomic_int *failed;
+} case_job;
+
+static int case_job_run(void *arg)
+{
+  case_job *j = arg;
+  const long ncase = j->sw->ncase;
+  for (long k; !atomic_load(j->failed) && (k = atomic_fetch_add(j->next, 1)) < ncase;) {
+    long group;
+    int real;
+    const double t0 = gdr_timing_now();
+    psg_case_of(j->sp, k, j->cs, &group, &real);
+    int rc = psg_crossing(j->m, j->cs, j->modes, &j->w, &j->r);
+    if (rc == 0) {
+      psg_summarise(j->m, j->cs, &j->r);
+      rc = psg_result_check(j->m, &j->r);
+    }
+    rc = rc < 0 ? rc : case_row(j->cs, &j->r, k, group, real, j->sw);
+    for (int q = 0; q < j->r.nfat_mon && rc == 0; q++) {
+      j->cyc[k][q] = j->r.mon_cycles[q];
+      memset(&j->r.mon_cycles[q], 0, sizeof j->r.mon_cycles[q]);
+    }
+    psg_crossing_free(&j->w, &j->r);
+    if (rc < 0) {
+      atomic_store(j->failed, 1);
+      return case_failed(rc, j->sp, j->cs, k, ncase);
+    }
+    j->sw->row[k].wall_s = gdr_timing_now() - t0;
+    gdr_progress_add(j->progress, 1);
+  }
+  return 0;
+}
+
+/* the parallel cases' counts into the sums, in case order (as the serial loop adds them) */
+static int fold_in_order(const psg_spec *sp, gdr_cycles (*cyc)[PSG_MAXMON], sweep_env *e,
+                         psg_sweep_result *sw)
+{
+  for (long k = 1; k < sw->ncase && sp->fat.on; k++) {
+    const psg_case_row *row = &sw->row[k];
+    for (int q = 0; q < sp->nmon; q++) {
+      e->mon_damage[q] += row->mon_damage[q];
+      GDR_CALL(cycles_append(&e->mon_cycles[q], &cyc[k][q]));
+      if (sp->stream.on) {
+        sw->mon_damage_type[q][row->type] += row->mon_damage[q];
+      }
+    }
+  }
+  return 0;
+}
+
+static void cycles_free(gdr_cycles (*cyc)[PSG_MAXMON], long n)
+{
+  for (long k = 0; cyc && k < n; k++) {
+    for (int q = 0; q < PSG_MAXMON; q++) {
+      free(cyc[k][q].range);
+      free(cyc[k][q].mean);
+      free(cyc[k][q].count);
+    }
+  }
+  free(cyc);
+}
+
+/* cases 1 ... on w->nthreads workers (case 0 ran serially: it sized the rows' tables) */
+static int parallel_cases(const gdr_model *m, const psg_spec *sp, const gdr_modal_result *modes,
+                          work *w, psg_result *r, sweep_env *e, psg_sweep_result *sw,
+                          gdr_progress *progress)
+{
+  const int nt = w->nthreads > GDR_THREADS_MAX ? GDR_THREADS_MAX : w->nthreads;
+  gdr_cycles(*cyc)[PSG_MAXMON] = calloc((size_t)sw->ncase, sizeof *cyc);
+  case_job *job = calloc((size_t)nt, sizeof *job);
+  int rc = 0;
+  GDR_CHECK_GOTO(rc, done, cyc && job, GDR_ERR_NOMEM, "*PASSAGE: out of memory for the cases");
+  atomic_long next;
+  atomic_int failed;
+  atomic_init(&next, 1);
+  atomic_init(&failed, 0);
+  for (int t = 0; t < nt; t++) {
+    job[t] = (case_job){m,   sp, modes,    *w,    *r,     malloc(sizeof(psg_spec)),
+                        cyc, sw, progress, &next, &failed};
+    job[t].w.progress = NULL;
+    GDR_CHECK_GOTO(rc, done, job[t].cs, GDR_ERR_NOMEM, "*PASSAGE: out of memory");
+  }
+  GDR_CALL_GOTO(rc, done, gdr_threads_run(nt, case_job_run, job, sizeof job[0]));
+  GDR_CALL_GOTO(rc, done, fold_in_order(sp, cyc, e, sw));
+done:
+  for (int t = 0; job && t < nt; t++) {
+    free(job[t].cs);
+  }
+  free(job);
+  cycles_free(cyc, sw->ncase);
+  return rc;
+}
+
+/* every case in turn, or (ENVELOPE=NO, several threads) case 0 and then the others in parallel */
+static int run_cases(const gdr_model *m, const psg_spec *sp, const gdr_modal_result *modes,
+                     psg_spec *cs, work *w, psg_result *r, sweep_env *e, psg_sweep_result *sw,
+                     gdr_progress *progress)
+{
+  const long ncase = sw->ncase;
+  const int parallel = !sp->envelope && w->nthreads > 1 && ncase > 2;
+  for (long k = 0; k < (parallel ? 1 : ncase); k++) {
+    int rc = sweep_case_run(m, sp, modes, k, cs, w, r, e, sw);
+    if (rc < 0) {
+      return case_failed(rc, sp, cs, k, ncase);
+    }
+    gdr_progress_add(progress, 1);
+  }
+  if (parallel) {
+    GDR_CALL(parallel_cases(m, sp, modes, w, r, e, sw, progress));
+  }
+  return 0;
+}
+
 int psg_sweep_run(const gdr_model *m, const psg_spec *sp, const gdr_modal_result *modes, work *w,
                   psg_result *r, psg_sweep_result **out)
 {
@@ -310,17 +449,7 @@ int psg_sweep_run(const gdr_model *m, const psg_spec *sp, const gdr_modal_result
   w->progress = NULL; /* the crossings' own phases stay quiet under the sweep's */
   gdr_progress_begin(progress, sp->stream.on ? "traffic: lorries" : "passage sweep: crossings",
                      ncase);
-  for (long k = 0; k < ncase && rc == 0; k++) {
-    rc = sweep_case_run(m, sp, modes, k, cs, w, r, &e, sw);
-    if (rc < 0) {
-      gdr_error_push(rc, __func__, __FILE__, __LINE__,
-                     "*PASSAGE SWEEP: case %ld of %ld (%.4g "
-                     "km/h, road %s, seed %llu)",
-                     k + 1, ncase, cs->tr[0].speed * GDR_KMH,
-                     cs->has_road ? cs->road.name : "SMOOTH", cs->road.seed);
-    }
-    gdr_progress_add(progress, 1);
-  }
+  rc = run_cases(m, sp, modes, cs, w, r, &e, sw, progress);
   gdr_progress_end(progress);
   w->progress = progress;
   sw->t_cases = gdr_timing_now() - t0;

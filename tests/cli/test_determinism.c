@@ -1,6 +1,7 @@
 /* test_determinism.c — the same deck gives byte-identical result files with 1, 2 and 3 worker
  * threads (--threads): the reference bridge's passage with static correction (threaded
- * correction solves, their stresses and the envelope) and a VBI sweep (threaded cases). */
+ * correction solves, their stresses and the envelope), a VBI sweep (threaded cases) and a lorry
+ * stream (its envelope, and its lorries on the threads with ENVELOPE=NO). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -74,6 +75,19 @@ START_TEST(test_sweep_threads)
 }
 END_TEST
 
+/* a lorry stream: the envelope's threads (step 2) and, with ENVELOPE=NO, lorries crossing on
+ * the threads (step 4), folded in lorry order */
+START_TEST(test_traffic_threads)
+{
+  static const char *const files[] = {"step-2/lorries.csv",       "step-2/damage.csv",
+                                      "step-2/envelope.vtu",      "step-2/damage_types.csv",
+                                      "step-4/lorries.csv",       "step-4/fatigue.csv",
+                                      "step-4/ranges_BF_MID.csv", "step-4/damage_types.csv",
+                                      "step-4/traffic_stats.csv", NULL};
+  run_threads("input/verification/traffic-vehicles.inp", "det-traffic", files);
+}
+END_TEST
+
 int main(void)
 {
   Suite *s = suite_create("determinism");
@@ -81,6 +95,7 @@ int main(void)
   tcase_set_timeout(tc, 300);
   tcase_add_test(tc, test_passage_threads);
   tcase_add_test(tc, test_sweep_threads);
+  tcase_add_test(tc, test_traffic_threads);
   suite_add_tcase(s, tc);
   Suite *all[] = {s, NULL};
   return tu_run_suites(all);

@@ -5,6 +5,7 @@ usage:
   vtu_check.py FILE.vtu [--expect EXPECT.json] [--csv-dir DIR] [--tol REL]
   vtu_check.py ENVELOPE.vtu --extremes EXTREMES.csv [--exclude ID,ID,...] [--tol REL]
   vtu_check.py SWEEP.vtu --envelope-of CASE1.vtu,CASE2.vtu,... [--tol REL]
+  vtu_check.py FILE.vtu --print ARRAY --element ID
   vtu_check.py FILE.pvd [--count N]
 
 Always: the file parses without any VTK error or warning, and every cell is a VTK_QUAD (9)
@@ -26,6 +27,8 @@ with 4 points.
   a case (from 1) whose own envelope has that extreme (--tol, default 1e-9 of the array's
   largest magnitude: the cases alone solve their correction fields with fewer right-hand
   sides, which rounds differently).
+--print: after the checks, print the value(s) of cell array ARRAY at the element of deck id ID
+  (element_id), one per component, to 17 digits.
 For a .pvd: the collection is well-formed XML and every listed file reads as above.
 Exits 0 when everything matches; otherwise prints each mismatch and exits 1 (2 on usage).
 Needs Debian's python3-vtk9 (installed for /usr/bin/python3).
@@ -346,6 +349,19 @@ def check_envelope_of(grid, files, chk, tol):
                     break
 
 
+def print_value(grid, name, elem, chk):
+    cd = data_arrays(grid.GetCellData())
+    if name not in cd or "element_id" not in cd:
+        chk.fail(f"{name}: no such cell array")
+        return
+    ids = [int(v[0]) for v in tuples(cd["element_id"])]
+    if elem not in ids:
+        chk.fail(f"no element {elem}")
+        return
+    for v in tuples(cd[name])[ids.index(elem)]:
+        print(f"{v:.17g}")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0],
         epilog="Runs with Debian's python3 by its shebang (tools/vtu_check.py ...); needs Debian's python3-vtk9.")
@@ -357,6 +373,8 @@ def main():
     ap.add_argument("--extremes")
     ap.add_argument("--exclude", default="")
     ap.add_argument("--envelope-of")
+    ap.add_argument("--print", dest="print_array")
+    ap.add_argument("--element", type=int)
     a = ap.parse_args()
     chk = Checker()
     if a.file.endswith(".pvd"):
@@ -375,6 +393,8 @@ def main():
             if a.envelope_of:
                 check_envelope_of(grid, a.envelope_of.split(","), chk,
                                   a.tol if a.tol is not None else 1e-9)
+            if a.print_array:
+                print_value(grid, a.print_array, a.element, chk)
     for e in chk.errors:
         print(f"vtu_check: {e}", file=sys.stderr)
     if chk.errors:

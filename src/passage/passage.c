@@ -1140,7 +1140,7 @@ static void tile_step(const psg_spec *sp, const work *w, psg_result *r, const mo
     vmx[g] = (v > vmx[g]) | (v != v) ? v : vmx[g];
     vmn[g] = (v < vmn[g]) | (v != v) ? v : vmn[g];
   }
-  for (int k = 0; k < sp->nmon; k++) {
+  for (int k = 0; k < sp->nmon && sp->stress_every == 1; k++) { /* else: psg_monitor_stresses */
     int row = mm[k].row;
     if (sp->mon[k].kind == PSG_MON_ELEMENT && row >= t->k0 * GDR_MS_ROWS &&
         row < t->k1 * GDR_MS_ROWS) {
@@ -1167,15 +1167,15 @@ static inline int same_value(double a, double b)
 
 /* Steps of the extremes ext (n values; X: a block of tb columns of leading dimension n from step
  * t0) that changed in the block, old holding them before: their first occurrence. */
-static void extreme_steps(const double *X, int n, long t0, int tb, const double *ext, double *old,
-                          int *it)
+static void extreme_steps(const double *X, int n, long t0, int tb, int stride, const double *ext,
+                          double *old, int *it)
 {
   for (int k = 0; k < n; k++) {
     if (!same_value(ext[k], old[k])) {
       int b = 0;
       for (; b + 1 < tb && !same_value(X[(size_t)b * n + k], ext[k]); b++) {
       }
-      it[k] = (int)(t0 + b);
+      it[k] = (int)((t0 + b) * stride);
       old[k] = ext[k];
     }
   }
@@ -1200,20 +1200,23 @@ static int tile_rows(const psg_spec *sp, work *w, psg_result *r, const mon_map *
       psg_fat_tile_begin(&b.ft, w->fat_of_live, &sp->fat, w->ms, t.l0, t.rb, t.g0, t.ng);
     }
     gdr_progress_add(w->progress, ne - k0 < PSG_TILE_ELEMS ? ne - k0 : PSG_TILE_ELEMS);
-    for (long t0 = 0; t0 < nt; t0 += PSG_TILE_STEPS) {
-      int tb = nt - t0 < PSG_TILE_STEPS ? (int)(nt - t0) : PSG_TILE_STEPS;
+    /* the sampled steps n = s k (STRESS INTERVAL = k DT), s = 0 ... ns - 1, in blocks */
+    const int k = sp->stress_every;
+    const long ns = (nt - 1) / k + 1;
+    for (long t0 = 0; t0 < ns; t0 += PSG_TILE_STEPS) {
+      int tb = ns - t0 < PSG_TILE_STEPS ? (int)(ns - t0) : PSG_TILE_STEPS;
       if (t.rb > 0) {
         cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, t.rb, tb, M, 1.0, w->S + t.l0, nlive,
-                    w->Q + (size_t)t0 * M, M, 0.0, b.C, t.rb);
+                    w->Q + (size_t)(t0 * k) * M, k * M, 0.0, b.C, t.rb);
       }
       for (int c = 0; c < tb; c++) {
-        tile_step(sp, w, r, mm, frame_of, &t, b.start, t0 + c, b.C + (size_t)c * t.rb,
+        tile_step(sp, w, r, mm, frame_of, &t, b.start, (t0 + c) * k, b.C + (size_t)c * t.rb,
                   b.J2 + (size_t)c * t.ng);
       }
-      extreme_steps(b.C, t.rb, t0, tb, t.mx, b.omx, t.imx);
-      extreme_steps(b.C, t.rb, t0, tb, t.mn, b.omn, t.imn);
-      extreme_steps(b.J2, t.ng, t0, tb, t.vmx, b.ovmx, t.ivmx);
-      extreme_steps(b.J2, t.ng, t0, tb, t.vmn, b.ovmn, t.ivmn);
+      extreme_steps(b.C, t.rb, t0, tb, k, t.mx, b.omx, t.imx);
+      extreme_steps(b.C, t.rb, t0, tb, k, t.mn, b.omn, t.imn);
+      extreme_steps(b.J2, t.ng, t0, tb, k, t.vmx, b.ovmx, t.ivmx);
+      extreme_steps(b.J2, t.ng, t0, tb, k, t.vmn, b.ovmn, t.ivmn);
       if (w->fat_of_live) {
         GDR_CALL_GOTO(rc, done, psg_fat_tile_feed(&b.ft, &sp->fat.curve, b.C, t.rb, tb, r));
       }
@@ -1457,6 +1460,9 @@ int psg_crossing(const gdr_model *m, const psg_spec *sp, const gdr_modal_result 
   mon_map mm[PSG_MAXMON];
   if (sp->envelope) {
     GDR_CALL(envelope(m, sp, w, r, mm));
+    if (sp->stress_every > 1) { /* the monitors at every step, the envelope at the sampled ones */
+      GDR_CALL(psg_monitor_stresses(sp, w, r, mm));
+    }
   } else {
     double tenv = gdr_timing_now();
     GDR_CALL(psg_monitors_alloc(m, sp, w, r, mm));

@@ -65,6 +65,7 @@ enum {
   PP_FREE,
   PP_APPROACH,
   PP_ENVELOPE,
+  PP_STRESS_INTERVAL,
   PP_COUNT
 };
 
@@ -133,6 +134,11 @@ static const gdr_param_spec p_passage[] = {
                      "YES: the stress envelope of every element (envelope.vtu, extremes, frames, "
                      "*FATIGUE of an element set); NO: the monitors' histories only, for long "
                      "fatigue streams at a few details"},
+    [PP_STRESS_INTERVAL] = {"STRESS INTERVAL", GDR_PK_REAL, GDR_PF_GT_MIN, 0, NOMAX, NULL, "s",
+                            "DT",
+                            "time between the steps the stress envelope and *FATIGUE of an "
+                            "element set sample: a whole multiple of DT (the monitors keep every "
+                            "step)"},
     [PP_COUNT] = END,
 };
 
@@ -592,6 +598,16 @@ static int parse_settings(const gdr_deck *d, const gdr_model *m, const gdr_deck_
   sp->free_time = real_or(&v[PP_FREE], PSG_FREE_DEFAULT);
   sp->approach = real_or(&v[PP_APPROACH], PSG_APPROACH_DEFAULT);
   sp->envelope = !(v[PP_ENVELOPE].given && v[PP_ENVELOPE].integer == 1);
+  sp->stress_every = 1;
+  if (v[PP_STRESS_INTERVAL].given) {
+    const double k = v[PP_STRESS_INTERVAL].real / sp->dt, kr = floor(k + 0.5);
+    if (!(kr >= 1.0 && fabs(k - kr) <= 1e-9 * kr && kr <= 1e6)) {
+      return gdr_deck_error(d, c->file, c->line, c->keyword,
+                            "STRESS INTERVAL=%g s: a whole multiple of DT=%g s (%g DT)",
+                            v[PP_STRESS_INTERVAL].real, sp->dt, k);
+    }
+    sp->stress_every = (int)kr;
+  }
   if (!sp->envelope) {
     sp->out_interval = 0.0; /* frames are the envelope's */
   }
@@ -677,9 +693,10 @@ static int check_relevance(const gdr_deck *d, const gdr_deck_card *c, const gdr_
   } else if (v[PP_BRIDGE].given && shell) {
     why = "BRIDGE= applies to COUPLING=BEAM only (COUPLING=SHELL runs the VBI on the shell "
           "modes)";
-  } else if (!sp->envelope && (v[PP_OUTPUT_INTERVAL].given || v[PP_EXTREMES_EXCLUDE].given)) {
-    why = "ENVELOPE=NO computes the monitors only: OUTPUT INTERVAL= and EXTREMES EXCLUDE= apply "
-          "to the envelope";
+  } else if (!sp->envelope && (v[PP_OUTPUT_INTERVAL].given || v[PP_EXTREMES_EXCLUDE].given ||
+                                v[PP_STRESS_INTERVAL].given)) {
+    why = "ENVELOPE=NO computes the monitors only: OUTPUT INTERVAL=, EXTREMES EXCLUDE= and STRESS "
+          "INTERVAL= apply to the envelope";
   } else if (v[PP_BEAM_MODES].given && (shell || v[PP_BRIDGE].given)) {
     why = "BEAM MODES= applies to the beam derived from the shell (COUPLING=BEAM without "
           "BRIDGE=; a *BRIDGE BEAM gives its own MODES)";
@@ -709,6 +726,13 @@ static int check_settings(const gdr_deck *d, const gdr_deck_card *c, const psg_s
                           "OUTPUT INTERVAL=%g s is shorter than the time step DT=%g s (0: no "
                           "frames)",
                           sp->out_interval, sp->dt);
+  }
+  const long every = (long)floor(sp->out_interval / sp->dt + 0.5);
+  if (sp->out_interval > 0.0 && every % sp->stress_every != 0) {
+    return gdr_deck_error(d, c->file, c->line, c->keyword,
+                          "OUTPUT INTERVAL=%g s: the frames' stresses come from the sampled steps, "
+                          "so it is a whole multiple of STRESS INTERVAL=%g s",
+                          sp->out_interval, sp->stress_every * sp->dt);
   }
   return 0;
 }

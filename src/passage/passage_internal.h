@@ -141,6 +141,9 @@ typedef struct psg_spec {
   double out_interval;             /* frame interval, 0 = no frames [s] */
   int envelope;                    /* 1: the stress envelope of every element; 0: the monitors'
                                       histories only (ENVELOPE=NO) [-] */
+  int stress_every;                /* the envelope (and *FATIGUE of an element set) at every
+                                      k-th VBI step (STRESS INTERVAL = k DT); the monitors at
+                                      every step [-] */
   int loaded_elset;                /* loaded elements, -1 = top surface of the deck [-] */
   int ex_elset;                    /* elements left out of the extremes, -1 = none [-] */
   psg_fatigue fat;                 /* *FATIGUE (fat.on = 0: none) [-] */

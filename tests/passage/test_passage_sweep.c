@@ -11,7 +11,8 @@
  *    every quantity of each group, recomputed here from sweep.csv;
  *  - *FATIGUE in a sweep: the damage and cycles of every element surface and monitor are the sums
  *    of the two crossings run alone, and the life damage is their mean per crossing times the
- *    crossings of the design life. */
+ *    crossings of the design life;
+ *  - STRESS INTERVAL: the envelope at the sampled steps, the monitors at every step. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -287,6 +288,103 @@ START_TEST(test_fatigue_sums)
 }
 END_TEST
 
+/* STRESS INTERVAL = 3 DT (step 3) against every step (step 2), the same crossing: the monitors
+ * keep every step, and the envelope at the monitor's element is the extreme of that history over
+ * the sampled steps (every third, from the first) */
+static double vtu_value(const char *vtu, const char *array, int elem)
+{
+  char cmd[2048];
+  snprintf(cmd, sizeof cmd, "/usr/bin/python3 tools/vtu_check.py %s --print %s --element %d", vtu,
+           array, elem);
+  FILE *p = popen(cmd, "r");
+  ck_assert_ptr_nonnull(p);
+  double v = NAN;
+  ck_assert_int_eq(fscanf(p, "%lf", &v), 1);
+  ck_assert_int_eq(pclose(p), 0);
+  return v;
+}
+
+START_TEST(test_stress_interval)
+{
+  char *text = tu_read_file(DECK, NULL);
+  char *step = strstr(text, "*STEP, NAME=MODES");
+  ck_assert_ptr_nonnull(step);
+  *step = '\0';
+  static const char *const pass = "*PASSAGE, FREQUENCY=MODES, MODES=15, COUPLING=SHELL, DT=0.004, "
+                                  "FREE=0.5, OUTPUT INTERVAL=0.048";
+  static const char *const body = "HGV40, 80.0, 0.0, LF\n*PASSAGE MONITOR\n"
+                                  "M1, ELEMENT AT, 19.5, -1.5, -2.275, BOTTOM\n"
+                                  "M2, ELEMENT AT, 10.5, 1.5, -2.275, BOTTOM\n"
+                                  "M3, ELEMENT AT, 20.5, -1.5, 0.0, TOP\n"
+                                  "M4, ELEMENT AT, 30.5, -3.0, 0.0, BOTTOM\n"
+                                  "*FATIGUE, DETAIL=CUBIC, ELSET=BOTTOM_FLANGE, COMPONENT=SXX, "
+                                  "SURFACES=BOTTOM\n*END STEP\n";
+  size_t cap = strlen(text) + 4096;
+  char *deck = malloc(cap);
+  snprintf(deck, cap,
+           "%s*STEP, NAME=MODES\n*FREQUENCY\n20\n*END STEP\n*STEP, NAME=EVERY\n%s\n%s"
+           "*STEP, NAME=SAMPLED\n%s, STRESS INTERVAL=0.012\n%s",
+           text, pass, body, pass, body);
+  const char *dir = tu_scratch_dir("passage-sampled");
+  char path[1200];
+  snprintf(path, sizeof path, "%s/sampled.inp", dir);
+  ck_assert_int_eq(tu_write_file(path, deck), 0);
+  free(deck);
+  free(text);
+  const char *out = run("passage-sampled", tu_keep(strdup(path)));
+  tu_csv m2, m3, pt, f2, f3;
+  read_csv(out, 2, "monitors.csv", &m2);
+  read_csv(out, 3, "monitors.csv", &m3);
+  read_csv(out, 2, "monitor_points.csv", &pt);
+  read_csv(out, 2, "fatigue.csv", &f2);
+  read_csv(out, 3, "fatigue.csv", &f3);
+  ck_assert_int_eq(m2.nrows, m3.nrows);
+  ck_assert_int_gt(m2.nrows, 300);
+  int missed = 0;
+  for (int q = 0; q < 4; q++) {
+    char col[32];
+    snprintf(col, sizeof col, "M%d_sxx_pa", q + 1);
+    double scale = 0.0, mx[2] = {-HUGE_VAL, -HUGE_VAL}, mn[2] = {HUGE_VAL, HUGE_VAL};
+    for (int r = 0; r < m2.nrows; r++) {
+      scale = fmax(scale, fabs(tu_csv_get(&m2, r, col)));
+    }
+    for (int r = 0; r < m2.nrows; r++) {
+      const double v = tu_csv_get(&m2, r, col);
+      ck_assert_msg(fabs(tu_csv_get(&m3, r, col) - v) <= 1e-9 * scale, "%s, step %d differs", col,
+                    r);
+      for (int k = 0; k < 2; k++) {
+        if (k == 0 || r % 3 == 0) {
+          mx[k] = fmax(mx[k], v);
+          mn[k] = fmin(mn[k], v);
+        }
+      }
+    }
+    const int elem = (int)tu_csv_get(&pt, q, "id");
+    const char *surf = cell(&pt, q, "surface");
+    for (int k = 0; k < 2; k++) {
+      char vtu[1400], amx[32], amn[32];
+      snprintf(vtu, sizeof vtu, "%s/step-%d/envelope.vtu", out, k + 2);
+      snprintf(amx, sizeof amx, "sxx_max_%s", surf);
+      snprintf(amn, sizeof amn, "sxx_min_%s", surf);
+      ck_assert_double_eq_tol(vtu_value(vtu, amx, elem), mx[k], 1e-9 * scale);
+      ck_assert_double_eq_tol(vtu_value(vtu, amn, elem), mn[k], 1e-9 * scale);
+    }
+    missed += mx[1] < mx[0] || mn[1] > mn[0];
+  }
+  ck_assert_int_gt(missed, 0);         /* the sampled envelope is not the full one */
+  for (int r = 0; r < 4; r++) { /* the monitors (the first rows) counted at every step */
+    ck_assert_str_eq(cell(&f3, r, "monitor"), cell(&f2, r, "monitor"));
+    ck_assert_double_eq_tol(tu_csv_get(&f3, r, "damage"), tu_csv_get(&f2, r, "damage"),
+                            1e-9 * tu_csv_get(&f2, r, "damage"));
+  }
+  tu_csv_free(&m2);
+  tu_csv_free(&m3);
+  tu_csv_free(&pt);
+  tu_csv_free(&f2);
+  tu_csv_free(&f3);
+}
+END_TEST
+
 static Suite *sweep_suite(void)
 {
   Suite *s = suite_create("passage_sweep");
@@ -296,6 +394,7 @@ static Suite *sweep_suite(void)
   tcase_add_test(tc, test_envelope_is_max_over_cases);
   tcase_add_test(tc, test_stats);
   tcase_add_test(tc, test_fatigue_sums);
+  tcase_add_test(tc, test_stress_interval);
   suite_add_tcase(s, tc);
   return s;
 }

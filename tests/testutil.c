@@ -53,6 +53,15 @@ char *tu_read_file(const char *path, long *n)
   return s;
 }
 
+const char *tu_scratch_deck(const char *tag, const char *text)
+{
+  const char *dir = tu_scratch_dir(tag);
+  char *path = tu_keep(malloc(strlen(dir) + 16));
+  sprintf(path, "%s/deck.inp", dir);
+  ck_assert_int_eq(tu_write_file(path, text), 0);
+  return path;
+}
+
 int tu_write_file(const char *path, const char *text)
 {
   FILE *f = fopen(path, "w");

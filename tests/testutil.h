@@ -21,6 +21,8 @@ int tu_write_file(const char *path, const char *text);
 /* The whole file at path, NUL-terminated (malloc'd; asserts it reads); *n its length (n may be
  * NULL). */
 char *tu_read_file(const char *path, long *n);
+/* text written as deck.inp into the scratch directory of tag: its path (kept until exit). */
+const char *tu_scratch_deck(const char *tag, const char *text);
 
 /* Run "girder <args>" with stdout+stderr captured into *output (malloc'd, caller frees);
  * returns the exit status (or -1 if the process did not exit normally). */

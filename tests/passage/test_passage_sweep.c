@@ -82,13 +82,10 @@ static void run_both(void)
                   "W_MID, NODE AT, 20.0, 0.0, 0.0\n*END STEP\n",
                   k + 1, cls, seed, v, lane);
   }
-  const char *dir = tu_scratch_dir("passage-sweep-cases");
-  char path[1200];
-  snprintf(path, sizeof path, "%s/cases.inp", dir);
-  ck_assert_int_eq(tu_write_file(path, deck), 0);
+  const char *path = tu_scratch_deck("passage-sweep-cases-deck", deck);
   free(deck);
   free(text);
-  cases_out = run("passage-sweep-cases", tu_keep(strdup(path)));
+  cases_out = run("passage-sweep-cases", path);
 }
 
 static void read_csv(const char *out, int step, const char *file, tu_csv *c)
@@ -325,13 +322,10 @@ START_TEST(test_stress_interval)
            "%s*STEP, NAME=MODES\n*FREQUENCY\n20\n*END STEP\n*STEP, NAME=EVERY\n%s\n%s"
            "*STEP, NAME=SAMPLED\n%s, STRESS INTERVAL=0.012\n%s",
            text, pass, body, pass, body);
-  const char *dir = tu_scratch_dir("passage-sampled");
-  char path[1200];
-  snprintf(path, sizeof path, "%s/sampled.inp", dir);
-  ck_assert_int_eq(tu_write_file(path, deck), 0);
+  const char *path = tu_scratch_deck("passage-sampled-deck", deck);
   free(deck);
   free(text);
-  const char *out = run("passage-sampled", tu_keep(strdup(path)));
+  const char *out = run("passage-sampled", path);
   tu_csv m2, m3, pt, f2, f3;
   read_csv(out, 2, "monitors.csv", &m2);
   read_csv(out, 3, "monitors.csv", &m3);

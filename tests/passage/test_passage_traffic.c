@@ -80,13 +80,10 @@ static void run_both(void)
                   k + 1, k + 1, cell(&lo, k, "type"), cell(&lo, k, "speed_kmh"));
   }
   tu_csv_free(&lo);
-  const char *dir = tu_scratch_dir("traffic-alone");
-  char path[1200];
-  snprintf(path, sizeof path, "%s/alone.inp", dir);
-  ck_assert_int_eq(tu_write_file(path, deck), 0);
+  const char *path = tu_scratch_deck("traffic-alone-deck", deck);
   free(deck);
   free(text);
-  alone_out = run("traffic-alone", tu_keep(strdup(path)));
+  alone_out = run("traffic-alone", path);
 }
 
 static void same(double a, double b, double tol, const char *what, int k)

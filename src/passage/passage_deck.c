@@ -1164,6 +1164,8 @@ void psg_spec_free(psg_spec *sp)
 {
   if (sp) {
     gdr_traffic_destroy(&sp->stream.traffic);
+    free(sp->stream.cluster);
+    sp->stream.cluster = NULL;
   }
   for (int l = 0; sp && l < sp->nlanes; l++) {
     free(sp->lane[l].xyz);
@@ -1218,21 +1220,22 @@ int gdr_passage_describe(const gdr_deck *deck, const gdr_model *model, int step,
 static int check_stream(const gdr_deck *d, const psg_spec *sp)
 {
   const gdr_deck_card *c = &d->cards[sp->card];
+  const psg_stream *st = &sp->stream;
   psg_spec *cs = malloc(sizeof *cs);
   GDR_CHECK(cs, GDR_ERR_NOMEM, "*TRAFFIC: out of memory");
   int rc = 0;
-  for (long k = 0; k < sp->stream.traffic->n && rc == 0; k++) {
+  for (long k = 0; k < st->ncluster && rc == 0; k++) {
     long g;
     int r;
     psg_stream_case(sp, k, cs, &g, &r);
-    const gdr_lorry *l = &sp->stream.traffic->lorry[k];
+    const gdr_lorry *l = &st->traffic->lorry[st->cluster[k]];
     check_at at = {c->file, c->line, "TRAFFIC", ""};
-    snprintf(at.what, sizeof at.what, "lorry %ld (%s at %.4g km/h): ", k + 1, l->name,
-             l->speed * GDR_KMH);
-    if (cs->ntraffic < 1) {
-      rc = gdr_deck_error(d, c->file, c->line, c->keyword, "%sits vehicle model cannot be "
-                          "built", at.what);
-      break;
+    if (st->cluster[k + 1] - st->cluster[k] > 1) {
+      snprintf(at.what, sizeof at.what, "lorries %ld ... %ld (crossing together from t = %.4g s): ",
+               st->cluster[k] + 1, st->cluster[k + 1], l->entry_time);
+    } else {
+      snprintf(at.what, sizeof at.what, "lorry %ld (%s at %.4g km/h): ", st->cluster[k] + 1,
+               l->name, l->speed * GDR_KMH);
     }
     rc = check_crossings(d, c, cs, &at);
     rc = rc < 0 ? rc : check_steps(d, c, cs, &at);
@@ -1316,6 +1319,7 @@ int psg_parse(const gdr_deck *d, const gdr_model *m, int step, psg_spec *sp)
     GDR_CALL(psg_sweep_check(d, sp, check_case));
   }
   if (sp->stream.on) {
+    GDR_CALL(psg_stream_clusters(d, sp));
     GDR_CALL(check_stream(d, sp));
   }
   /* monitors: the *PASSAGE MONITOR cards up to *END STEP */

@@ -119,6 +119,13 @@ typedef struct psg_stream {
   double share[GDR_TRAFFIC_MAXTYPES];       /* as given (normalised by the stream) [-] */
   gdr_vehicle veh[GDR_TRAFFIC_MAXTYPES];    /* VEHICLES: each type's *VEHICLE [-] */
   gdr_traffic *traffic;                     /* the drawn lorries; owned [-] */
+  int arrival;                              /* enum gdr_traffic_arrival [-] */
+  double min_headway;                       /* POISSON: MIN HEADWAY [s] */
+  int nlanes;                               /* lanes of the stream (psg_spec.lane) [-] */
+  double lane_share[GDR_TRAFFIC_MAXLANES];  /* their shares (LANE lines; one lane: 1) [-] */
+  long ncluster;                            /* crossings: lorries alone, or groups of lorries
+                                               on the bridge together (POISSON) [-] */
+  long *cluster;                            /* ncluster + 1: first lorry of each; owned [-] */
   double speed_kmh, speed_sd_kmh, speed_min_kmh, speed_max_kmh; /* [km/h] */
   unsigned long long seed;                  /* SEED [-] */
 } psg_stream;
@@ -169,10 +176,16 @@ typedef struct psg_spec {
   psg_stream stream;                  /* *TRAFFIC (stream.on = 0: a *PASSAGE) [-] */
 } psg_spec;
 
+/* A stream whose crossings are its lorries alone: its results go by lorry type. */
+static inline int psg_by_type(const psg_spec *sp)
+{
+  return sp->stream.on && sp->stream.arrival == GDR_ARRIVAL_ALONE;
+}
+
 /* The cases of a study on one set-up: a sweep's or a stream's lorries; 0 for a single crossing. */
 static inline long psg_ncase(const psg_spec *sp)
 {
-  return sp->sweep.on ? sp->sweep.ncase : (sp->stream.on ? sp->stream.traffic->n : 0);
+  return sp->sweep.on ? sp->sweep.ncase : (sp->stream.on ? sp->stream.ncluster : 0);
 }
 
 /* The wheel track the lanes are sampled for: TRACK with COUPLING=SHELL, else 0 (one contact on
@@ -238,12 +251,19 @@ enum {
   PSG_TP_SEED,
   PSG_TP_LANE,
   PSG_TP_LORRY_MODEL,
+  PSG_TP_ARRIVAL,
+  PSG_TP_MIN_HEADWAY,
   PSG_TP_COUNT
 };
 extern const gdr_param_spec psg_traffic_params[];
 int psg_stream_read(const gdr_deck *d, const gdr_model *m, const gdr_deck_card *c,
                     const gdr_param_value *tv, psg_spec *sp);
 void psg_stream_case(const psg_spec *base, long k, psg_spec *cs, long *group, int *real);
+/* The stream's crossings (sp->stream.cluster), once the lanes' lengths are known: every lorry
+ * alone (ALONE), or (POISSON) the lorries in order of entry, a lorry joining the crossing before
+ * it when it enters before the bridge has been empty for FREE seconds; a crossing with more
+ * vehicles or axles than a *PASSAGE takes is an error at the card. */
+int psg_stream_clusters(const gdr_deck *d, psg_spec *sp);
 
 /* case k of a study (a sweep's or a stream's) as a spec: psg_sweep_case or psg_stream_case */
 static inline void psg_case_of(const psg_spec *base, long k, psg_spec *cs, long *group, int *real)
@@ -394,6 +414,9 @@ typedef struct psg_case_row {
   double daf_s;                  /* DAF of the peak sigma_x (summary.csv's) [-] */
   psg_extreme ex[PSG_NEXTREME];  /* its extremes (it: the case's time index) */
   double t_ex[PSG_NEXTREME];     /* time of each extreme on the case's time axis [s] */
+  long nlorry;                   /* *TRAFFIC: the lorries of the crossing [-] */
+  long first_lorry;              /* *TRAFFIC: the first of them (from 0) [-] */
+  double t_entry;                /* *TRAFFIC: the first one's entry time in the stream [s] */
   double wall_s;                 /* wall time of the crossing [s] */
   long steps;                    /* time steps of the crossing (from the step before the first
                                     axle reaches the deck to the end) [-] */

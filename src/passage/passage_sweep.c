@@ -184,7 +184,15 @@ static int case_row(const psg_spec *cs, const psg_result *r, long k, long group,
   row->steps = r->nt;
   row->contact_lost = r->contact_lost;
   row->daf_s = r->daf_s;
-  row->type = cs->stream.on ? (int)group : -1;
+  row->type = -1;
+  if (cs->stream.on) {
+    const psg_stream *st = &cs->stream;
+    const gdr_lorry *first = &st->traffic->lorry[st->cluster[k]];
+    row->type = first->type;
+    row->first_lorry = st->cluster[k];
+    row->nlorry = st->cluster[k + 1] - st->cluster[k];
+    row->t_entry = first->entry_time;
+  }
   row->gross_kn = 0.0;
   for (int i = 0; i < cs->ntraffic; i++) {
     for (int a = 0; a < cs->veh[i].naxles; a++) {
@@ -282,7 +290,7 @@ static int sweep_case_run(const gdr_model *m, const psg_spec *sp, const gdr_moda
   if (sp->fat.on) {
     GDR_CALL(fatigue_fold(r, k, e));
   }
-  if (sp->fat.on && sp->stream.on) {
+  if (sp->fat.on && psg_by_type(sp)) {
     GDR_CALL(fatigue_by_type(sp, r, k, sw));
   }
   psg_crossing_free(w, r);
@@ -356,7 +364,7 @@ static int fold_in_order(const psg_spec *sp, gdr_cycles (*cyc)[PSG_MAXMON], swee
     for (int q = 0; q < sp->nmon; q++) {
       e->mon_damage[q] += row->mon_damage[q];
       GDR_CALL(cycles_append(&e->mon_cycles[q], &cyc[k][q]));
-      if (sp->stream.on) {
+      if (psg_by_type(sp)) {
         sw->mon_damage_type[q][row->type] += row->mon_damage[q];
       }
     }
@@ -457,7 +465,7 @@ int psg_sweep_run(const gdr_model *m, const psg_spec *sp, const gdr_modal_result
   for (long k = 0; k < sw->ncase && rc == 0; k++) {
     sw->ngroup = sw->row[k].group + 1 > sw->ngroup ? sw->row[k].group + 1 : sw->ngroup;
   }
-  if (sp->stream.on) {
+  if (psg_by_type(sp)) {
     sw->ngroup = sp->stream.ntypes;
   }
   GDR_CALL_GOTO(rc, done, rc);

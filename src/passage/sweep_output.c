@@ -11,6 +11,7 @@
 #include "girder/csv.h"
 #include "girder/error.h"
 #include "girder/timing.h"
+#include "girder/units.h"
 #include "girder/vbi_output.h"
 #include "passage_fatigue.h"
 #include "passage_sweep.h"
@@ -114,6 +115,10 @@ static int sweep_rows(gdr_csv *w, const void *arg)
   for (long k = 0; k < sw->ncase; k++) {
     const psg_case_row *row = &sw->row[k];
     GDR_CALL(gdr_csv_int(w, k + 1));
+    if (stream && !psg_by_type(o->sp)) { /* an event: its lorries and when the first enters */
+      GDR_CALL(gdr_csv_int(w, row->nlorry));
+      GDR_CALL(gdr_csv_double(w, row->t_entry));
+    }
     if (stream) {
       GDR_CALL(gdr_csv_str(w, o->sp->stream.type[row->type].name));
     } else {
@@ -149,9 +154,11 @@ static char *sweep_header(const sweep_ctx *o)
   if (!h) {
     return NULL;
   }
-  int n = snprintf(h, len, "%s", o->sp->stream.on
-                                     ? "lorry,type,speed_kmh,road,seed,lane,gross_weight_kn"
-                                     : "case,group,speed_kmh,road,seed,lane,realisation");
+  int n = snprintf(h, len, "%s",
+                   !o->sp->stream.on  ? "case,group,speed_kmh,road,seed,lane,realisation"
+                   : psg_by_type(o->sp) ? "lorry,type,speed_kmh,road,seed,lane,gross_weight_kn"
+                                        : "event,lorries,t_s,type,speed_kmh,road,seed,lane,"
+                                          "gross_weight_kn");
   for (int q = 0; q < sw->ndaf; q++) {
     n += snprintf(h + n, len - (size_t)n, ",daf_%s_%s", sw->dafname[q].name, sw->dafname[q].qty);
   }
@@ -185,8 +192,10 @@ static int group_rows(gdr_csv *w, const sweep_ctx *o, const long *idx, int n, do
     }
     double st[4];
     gdr_vbi_stats(n, x, &st[0], &st[1], &st[2], &st[3]);
-    if (o->sp->stream.on) {
+    if (psg_by_type(o->sp)) {
       GDR_CALL(gdr_csv_str(w, o->sp->stream.type[first->type].name));
+    } else if (o->sp->stream.on) {
+      GDR_CALL(gdr_csv_int(w, first->nlorry));
     } else {
       GDR_CALL(gdr_csv_int(w, first->group + 1));
       GDR_CALL(case_fields(w, o, first));
@@ -292,6 +301,32 @@ done:
   return rc;
 }
 
+/* event_lorries.csv: every lorry of every event, its entry after the event's first and in the
+ * stream */
+static int event_lorry_rows(gdr_csv *w, const void *arg)
+{
+  const sweep_ctx *o = arg;
+  const psg_stream *st = &o->sp->stream;
+  for (long k = 0; k < st->ncluster; k++) {
+    const double t0 = st->traffic->lorry[st->cluster[k]].entry_time;
+    for (long i = st->cluster[k]; i < st->cluster[k + 1]; i++) {
+      const gdr_lorry *l = &st->traffic->lorry[i];
+      double gross = 0.0;
+      for (int a = 0; a < l->naxles; a++) {
+        gross += l->load[a] * 1e-3;
+      }
+      GDR_CALL(gdr_csv_int(w, k + 1));
+      GDR_CALL(gdr_csv_int(w, i + 1));
+      GDR_CALL(gdr_csv_str(w, st->type[l->type].name));
+      GDR_CALL(gdr_csv_str(w, o->sp->lane[l->lane].name));
+      double v[4] = {l->speed * GDR_KMH, l->entry_time - t0, l->entry_time, gross};
+      GDR_CALL(gdr_csv_doubles(w, 4, v));
+      GDR_CALL(gdr_csv_endrow(w));
+    }
+  }
+  return 0;
+}
+
 int psg_sweep_write(const char *dir, const gdr_model *m, const psg_spec *sp, const psg_result *r,
                     const psg_sweep_result *sw)
 {
@@ -300,20 +335,27 @@ int psg_sweep_write(const char *dir, const gdr_model *m, const psg_spec *sp, con
   char *h = sweep_header(&o);
   GDR_CHECK(h, GDR_ERR_NOMEM, "sweep.csv: out of memory");
   /* a stream's speeds to every digit, so that a lorry can be run again as a *PASSAGE */
-  int rc = psg_write_csv(dir, stream ? "lorries.csv" : "sweep.csv", h, stream ? 17 : 0,
-                         sweep_rows, &o);
+  const int alone = psg_by_type(sp);
+  int rc = psg_write_csv(dir, !stream ? "sweep.csv" : (alone ? "lorries.csv" : "events.csv"), h,
+                         stream ? 17 : 0, sweep_rows, &o);
   free(h);
   GDR_CALL(rc);
   GDR_CALL(psg_write_csv(dir, stream ? "traffic_stats.csv" : "sweep_stats.csv",
-                         stream ? "type,lorries,quantity,unit,mean,sd,cov,p95"
-                                : "group,speed_kmh,road,seed,lane,cases,quantity,unit,mean,sd,cov,p95",
+                         !stream ? "group,speed_kmh,road,seed,lane,cases,quantity,unit,mean,sd,cov,p95"
+                         : alone ? "type,lorries,quantity,unit,mean,sd,cov,p95"
+                                 : "lorries_together,events,quantity,unit,mean,sd,cov,p95",
                          0, stats_rows, &o));
+  if (stream && !alone) {
+    GDR_CALL(psg_write_csv(dir, "event_lorries.csv",
+                           "event,lorry,type,lane,speed_kmh,entry_s,t_s,gross_weight_kn", 17,
+                           event_lorry_rows, &o));
+  }
   if (sp->envelope) {
     GDR_CALL(psg_write_csv(dir, "extremes.csv",
                            "quantity,kind,value_pa,element,surface,case,t_s,x_m,y_m,z_m", 0,
                            extreme_rows, &o));
   }
-  if (stream && sp->fat.on) {
+  if (alone && sp->fat.on) {
     GDR_CALL(psg_write_csv(dir, "damage_types.csv",
                            "type,lorries,monitor,element,surface,damage,damage_life,share", 17,
                            type_rows, &o));
@@ -326,12 +368,26 @@ void psg_sweep_report(const gdr_model *m, const psg_spec *sp, const psg_result *
 {
   const psg_sweep *s = &sp->sweep;
   if (sp->stream.on) {
-    fprintf(log, "  traffic: %ld lorries on lane %s, each crossing alone, on one set-up:", sw->ncase,
-            sp->lane[0].name);
+    const psg_stream *st = &sp->stream;
+    fprintf(log, "  traffic: %ld lorries on lane", st->traffic->n);
+    for (int l = 0; l < sp->nlanes; l++) {
+      fprintf(log, "%s %s", l ? "," : "", sp->lane[l].name);
+    }
+    if (psg_by_type(sp)) {
+      fprintf(log, ", each crossing alone, on one set-up:");
+    } else {
+      long most = 0;
+      for (long k = 0; k < st->ncluster; k++) {
+        most = st->cluster[k + 1] - st->cluster[k] > most ? st->cluster[k + 1] - st->cluster[k]
+                                                          : most;
+      }
+      fprintf(log, ", a Poisson stream in %ld crossings (up to %ld lorries together), on one "
+              "set-up:", st->ncluster, most);
+    }
     for (int t = 0; t < sp->stream.ntypes; t++) {
       long n = 0;
-      for (long k = 0; k < sw->ncase; k++) {
-        n += sw->row[k].type == t;
+      for (long i = 0; i < st->traffic->n; i++) {
+        n += st->traffic->lorry[i].type == t;
       }
       fprintf(log, "%s %ld %s", t ? "," : "", n, sp->stream.type[t].name);
     }

@@ -4,6 +4,7 @@
  * per lorry; every lorry crossing alone (EN 1991-2 §4.6.5(1)), each one a case of a study on one
  * set-up. The lorries are drawn here, when the step is read, from SEED alone. */
 #include <math.h>
+#include <strings.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -58,22 +59,44 @@ const gdr_param_spec psg_traffic_params[] = {
                             "MODEL=FLM4: DYNAMIC, pitching bodies on suspended axles (the "
                             "suspension of girder's HGV decks scaled to each axle's load); "
                             "FORCES, a constant force per axle"},
+    [PSG_TP_ARRIVAL] = {"ARRIVAL", GDR_PK_WORD, 0, NOLIM, "ALONE|POISSON", NULL, "ALONE",
+                        "ALONE: every lorry crosses alone (EN 1991-2 §4.6.5(1)); POISSON: "
+                        "exponential headways at FLOW, lorries on the bridge together cross "
+                        "together"},
+    [PSG_TP_MIN_HEADWAY] = {"MIN HEADWAY", GDR_PK_REAL, 0, 0, 3600, NULL, "s", "0",
+                            "ARRIVAL=POISSON: shortest time between two lorries of one lane (a "
+                            "closer one is delayed to it)"},
     [PSG_TP_COUNT] = {NULL, 0, 0, 0, 0, NULL, NULL, NULL, NULL},
 };
 
-/* MODEL=VEHICLES: the data lines, vehicle, share */
+/* a LANE line (LANE, lane, share) rather than a vehicle line */
+static int is_lane_line(const gdr_deck_line *dl)
+{
+  return dl->nfields > 0 && strcasecmp(dl->field[0], "LANE") == 0;
+}
+
+/* MODEL=VEHICLES: the data lines vehicle, share (LANE lines aside) */
 static int stream_vehicles(const gdr_deck *d, const gdr_deck_card *c, psg_stream *st)
 {
-  if (c->ndata < 1 || c->ndata > GDR_TRAFFIC_MAXTYPES) {
+  int nveh = 0;
+  for (int i = 0; i < c->ndata; i++) {
+    nveh += !is_lane_line(&c->data[i]);
+  }
+  if (nveh < 1 || nveh > GDR_TRAFFIC_MAXTYPES) {
     return gdr_deck_error(d, c->file, c->line, c->keyword,
                           "MODEL=VEHICLES: expected 1 ... %d lines vehicle, share, got %d",
-                          GDR_TRAFFIC_MAXTYPES, c->ndata);
+                          GDR_TRAFFIC_MAXTYPES, nveh);
   }
+  st->ntypes = 0;
   static const gdr_param_spec f[2] = {
       {"vehicle", GDR_PK_NAME, GDR_PF_REQUIRED, NOLIM, NULL, NULL, NULL, "a *VEHICLE"},
       {"share", GDR_PK_REAL, GDR_PF_REQUIRED, 0, 1e9, NULL, "-", NULL, "its share"}};
-  for (int i = 0; i < c->ndata; i++) {
-    const gdr_deck_line *dl = &c->data[i];
+  for (int line = 0; line < c->ndata; line++) {
+    const gdr_deck_line *dl = &c->data[line];
+    if (is_lane_line(dl)) {
+      continue;
+    }
+    const int i = st->ntypes++;
     gdr_param_value v[2];
     GDR_CALL(gdr_fields_check(d, c, dl, 2, 2));
     for (int k = 0; k < 2; k++) {
@@ -92,7 +115,7 @@ static int stream_vehicles(const gdr_deck *d, const gdr_deck_card *c, psg_stream
     }
     gdr_lorry_type *t = &st->type[i];
     memset(t, 0, sizeof *t);
-    snprintf(t->name, sizeof t->name, "%s", veh->name);
+    memcpy(t->name, veh->name, sizeof t->name);
     t->naxles = veh->naxles;
     t->layout = GDR_LORRY_RIGID;
     t->nfront = veh->naxles;
@@ -102,7 +125,6 @@ static int stream_vehicles(const gdr_deck *d, const gdr_deck_card *c, psg_stream
     }
     st->share[i] = v[1].real;
   }
-  st->ntypes = c->ndata;
   return 0;
 }
 
@@ -124,52 +146,119 @@ static int stream_speeds(const gdr_deck *d, const gdr_deck_card *c, const gdr_pa
   return 0;
 }
 
-/* the lane of every lorry: sp's only lane */
-static int stream_lane(const gdr_deck *d, const gdr_model *m, const gdr_deck_card *c,
-                       const gdr_param_value *v, psg_spec *sp)
+/* one lane of the stream: a *LANE, or the centre y [m] of a straight lane along x */
+static int stream_lane(const gdr_deck *d, const gdr_model *m, const gdr_deck_card *c, int file,
+                       int line, const char *text, psg_spec *sp)
 {
   double y = 0.0;
-  const int named = v->given && gdr_parse_double(v->text, &y) != 0;
-  psg_lane *ln = &sp->lane[0];
+  const int named = text && gdr_parse_double(text, &y) != 0;
+  if (sp->nlanes > 0 && named != sp->named_lanes) {
+    return gdr_deck_error(d, file, line, c->keyword,
+                          "lane '%s': every lane of a stream is a *LANE or every one a centre y, "
+                          "not both",
+                          text);
+  }
+  for (int l = 0; l < sp->nlanes; l++) {
+    char up[GDR_NAME_LEN];
+    gdr_deck_upper_copy(up, sizeof up, text ? text : "");
+    if (named ? strcmp(sp->lane[l].name, up) == 0 : sp->lane[l].y == y) {
+      return gdr_deck_error(d, file, line, c->keyword, "lane '%s' given twice", text);
+    }
+  }
+  psg_lane *ln = &sp->lane[sp->nlanes];
   memset(ln, 0, sizeof *ln);
   sp->named_lanes = named;
-  sp->nlanes = 1;
   if (!named) {
     snprintf(ln->name, sizeof ln->name, "y=%.17g", y);
     ln->card = -1;
     ln->y = y;
     ln->straight = 1;
+    sp->nlanes++;
     return 0;
   }
-  int lc = psg_find_card(d, "LANE", v->text);
+  int lc = psg_find_card(d, "LANE", text);
   if (lc < 0) {
-    sp->nlanes = 0;
-    return gdr_deck_error(d, c->file, c->line, c->keyword,
-                          "LANE=%s: no *LANE of that name (nor a number: a lane centre y)",
-                          v->text);
+    return gdr_deck_error(d, file, line, c->keyword,
+                          "lane %s: no *LANE of that name (nor a number: a lane centre y)", text);
   }
-  return psg_lane_read(d, m, lc, ln);
+  GDR_CALL(psg_lane_read(d, m, lc, ln));
+  sp->nlanes++;
+  return 0;
+}
+
+/* the lanes: LANE lines (LANE, lane, share), or LANE= (one lane, default the centre y 0) */
+static int stream_lanes(const gdr_deck *d, const gdr_model *m, const gdr_deck_card *c,
+                        const gdr_param_value *v, psg_spec *sp)
+{
+  psg_stream *st = &sp->stream;
+  static const gdr_param_spec f[3] = {
+      {"LANE", GDR_PK_WORD, GDR_PF_REQUIRED, NOLIM, "LANE", NULL, NULL, "the word LANE"},
+      {"lane", GDR_PK_NAME, GDR_PF_REQUIRED, NOLIM, NULL, NULL, NULL, "a *LANE or a centre y"},
+      {"share", GDR_PK_REAL, GDR_PF_REQUIRED, 0, 1e9, NULL, "-", NULL, "its share"}};
+  sp->nlanes = 0;
+  for (int i = 0; i < c->ndata; i++) {
+    const gdr_deck_line *dl = &c->data[i];
+    if (!is_lane_line(dl)) {
+      continue;
+    }
+    if (v->given) {
+      return gdr_deck_error(d, dl->file, dl->line, c->keyword,
+                            "a LANE line and LANE=: the lanes are given one way or the other");
+    }
+    if (sp->nlanes >= GDR_TRAFFIC_MAXLANES) {
+      return gdr_deck_error(d, dl->file, dl->line, c->keyword, "more than %d lanes",
+                            GDR_TRAFFIC_MAXLANES);
+    }
+    gdr_param_value fv[3];
+    GDR_CALL(gdr_fields_check(d, c, dl, 3, 3));
+    for (int k = 0; k < 3; k++) {
+      GDR_CALL(gdr_field_read(d, c, dl, k, &f[k], &fv[k]));
+    }
+    st->lane_share[sp->nlanes] = fv[2].real;
+    GDR_CALL(stream_lane(d, m, c, dl->file, dl->line, fv[1].text, sp));
+  }
+  if (sp->nlanes == 0) {
+    st->lane_share[0] = 1.0;
+    GDR_CALL(stream_lane(d, m, c, c->file, c->line, v->given ? v->text : "0", sp));
+  }
+  st->nlanes = sp->nlanes;
+  return 0;
 }
 
 /* the stream drawn from the spec */
 static int stream_draw(const gdr_deck *d, const gdr_deck_card *c, const gdr_param_value *tv,
                        psg_stream *st)
 {
-  const int by_flow = tv[PSG_TP_FLOW].given || tv[PSG_TP_DURATION].given;
-  if (tv[PSG_TP_LORRIES].given == by_flow || tv[PSG_TP_FLOW].given != tv[PSG_TP_DURATION].given) {
+  const int poisson = st->arrival == GDR_ARRIVAL_POISSON;
+  const int by_flow = tv[PSG_TP_DURATION].given || (!poisson && tv[PSG_TP_FLOW].given);
+  if (poisson && !tv[PSG_TP_FLOW].given) {
     return gdr_deck_error(d, c->file, c->line, c->keyword,
-                          "give LORRIES=, or FLOW= and DURATION=, one of the two");
+                          "ARRIVAL=POISSON needs FLOW= (lorries an hour), with LORRIES= or "
+                          "DURATION=");
   }
-  const gdr_traffic_lane lane = {0, 1, 1.0};
+  if (!poisson && tv[PSG_TP_MIN_HEADWAY].given) {
+    return gdr_deck_error(d, c->file, c->line, c->keyword,
+                          "MIN HEADWAY= applies to ARRIVAL=POISSON only");
+  }
+  if (tv[PSG_TP_LORRIES].given == by_flow ||
+      (!poisson && tv[PSG_TP_FLOW].given != tv[PSG_TP_DURATION].given)) {
+    return gdr_deck_error(d, c->file, c->line, c->keyword,
+                          poisson ? "give LORRIES= or DURATION=, one of the two"
+                                  : "give LORRIES=, or FLOW= and DURATION=, one of the two");
+  }
+  gdr_traffic_lane lanes[GDR_TRAFFIC_MAXLANES];
+  for (int l = 0; l < st->nlanes; l++) {
+    lanes[l] = (gdr_traffic_lane){l, 1, st->lane_share[l]};
+  }
   gdr_traffic_spec s;
   memset(&s, 0, sizeof s);
   s.ntypes = st->ntypes;
   s.types = st->type;
   s.share = st->share;
   s.count = tv[PSG_TP_LORRIES].given ? tv[PSG_TP_LORRIES].integer : 0;
-  s.flow = by_flow ? tv[PSG_TP_FLOW].real / 3600.0 : 0.0;
+  s.flow = tv[PSG_TP_FLOW].given ? tv[PSG_TP_FLOW].real / 3600.0 : 0.0;
   s.duration = by_flow ? tv[PSG_TP_DURATION].real * 3600.0 : 0.0;
-  if (by_flow && !(floor(s.flow * s.duration + 0.5) >= 1.0 &&
+  if (by_flow && !poisson && !(floor(s.flow * s.duration + 0.5) >= 1.0 &&
                    floor(s.flow * s.duration + 0.5) <= PSG_STREAM_MAXLORRIES)) {
     return gdr_deck_error(d, c->file, c->line, c->keyword,
                           "FLOW x DURATION gives %.0f lorries: 1 ... %d",
@@ -179,12 +268,20 @@ static int stream_draw(const gdr_deck *d, const gdr_deck_card *c, const gdr_para
   s.speed_sd = st->speed_sd_kmh / GDR_KMH;
   s.speed_min = st->speed_min_kmh / GDR_KMH;
   s.speed_max = st->speed_max_kmh / GDR_KMH;
-  s.nlanes = 1;
-  s.lanes = &lane;
-  s.arrival = GDR_ARRIVAL_ALONE;
-  s.bridge_length = 1.0; /* entry times do not enter: each lorry is a crossing of its own */
+  s.nlanes = st->nlanes;
+  s.lanes = lanes;
+  s.arrival = st->arrival;
+  s.min_headway = st->min_headway;
+  s.bridge_length = 1.0; /* ALONE: entry times do not enter, each lorry crosses on its own */
   s.seed = st->seed;
   int rc = gdr_traffic_create(&s, 1, &st->traffic);
+  if (rc == 0 && !(st->traffic->n >= 1 && st->traffic->n <= PSG_STREAM_MAXLORRIES)) {
+    long n = st->traffic->n;
+    gdr_traffic_destroy(&st->traffic);
+    return gdr_deck_error(d, c->file, c->line, c->keyword,
+                          "the stream has %ld lorries: 1 ... %d (FLOW x DURATION)", n,
+                          PSG_STREAM_MAXLORRIES);
+  }
   if (rc < 0) {
     char msg[GDR_ERROR_LEN];
     snprintf(msg, sizeof msg, "%s", gdr_error_last());
@@ -202,6 +299,9 @@ int psg_stream_read(const gdr_deck *d, const gdr_model *m, const gdr_deck_card *
   st->on = 1;
   st->model = tv[PSG_TP_MODEL].given ? tv[PSG_TP_MODEL].integer : PSG_STREAM_FLM4;
   st->composition = tv[PSG_TP_COMPOSITION].given ? tv[PSG_TP_COMPOSITION].integer : GDR_FLM4_LONG;
+  st->arrival = tv[PSG_TP_ARRIVAL].given && tv[PSG_TP_ARRIVAL].integer == 1 ? GDR_ARRIVAL_POISSON
+                                                                           : GDR_ARRIVAL_ALONE;
+  st->min_headway = tv[PSG_TP_MIN_HEADWAY].given ? tv[PSG_TP_MIN_HEADWAY].real : 0.0;
   st->lorry_model = tv[PSG_TP_LORRY_MODEL].given && tv[PSG_TP_LORRY_MODEL].integer == 1
                         ? GDR_LORRY_FORCES
                         : GDR_LORRY_DYNAMIC;
@@ -212,10 +312,12 @@ int psg_stream_read(const gdr_deck *d, const gdr_model *m, const gdr_deck_card *
                           "as they are)",
                           tv[PSG_TP_COMPOSITION].given ? "COMPOSITION" : "LORRY MODEL");
   }
-  if (flm4 && c->ndata > 0) {
-    return gdr_deck_error(d, c->data[0].file, c->data[0].line, c->keyword,
-                          "MODEL=FLM4 takes no data lines (vehicle, share lines are for "
-                          "MODEL=VEHICLES)");
+  for (int i = 0; flm4 && i < c->ndata; i++) {
+    if (!is_lane_line(&c->data[i])) {
+      return gdr_deck_error(d, c->data[i].file, c->data[i].line, c->keyword,
+                            "MODEL=FLM4 takes LANE lines only (vehicle, share lines are for "
+                            "MODEL=VEHICLES)");
+    }
   }
   if (flm4) {
     st->ntypes = GDR_FLM4_NLORRY;
@@ -233,44 +335,113 @@ int psg_stream_read(const gdr_deck *d, const gdr_model *m, const gdr_deck_card *
                           tv[PSG_TP_SEED].text);
   }
   st->seed = (unsigned long long)seed;
-  GDR_CALL(stream_lane(d, m, c, &tv[PSG_TP_LANE], sp));
+  GDR_CALL(stream_lanes(d, m, c, &tv[PSG_TP_LANE], sp));
   GDR_CALL(stream_draw(d, c, tv, st));
+  st->ncluster = 1; /* lorry 0 alone stands for the traffic until psg_stream_clusters */
+  st->cluster = malloc(sizeof(long) * (size_t)(st->traffic->n + 1));
+  GDR_CHECK(st->cluster, GDR_ERR_NOMEM, "*TRAFFIC: out of memory");
+  st->cluster[0] = 0;
+  st->cluster[1] = 1;
   long g;
   int r;
-  psg_stream_case(sp, 0, sp, &g, &r); /* lorry 0 stands for the traffic in the step's checks */
+  psg_stream_case(sp, 0, sp, &g, &r);
   return 0;
+}
+
+/* lorry l's vehicles as traffic lines from cs->ntraffic on, entering dt after the crossing's
+ * start on its lane; the number of lines added (0: its vehicles cannot be built) */
+static int lorry_lines(const psg_stream *st, const gdr_lorry *l, double dt, psg_spec *cs)
+{
+  gdr_lorry_units u;
+  if (st->model == PSG_STREAM_VEHICLES) {
+    u.n = 1;
+    u.v[0] = st->veh[l->type];
+    u.offset[0] = 0.0;
+  } else if (gdr_lorry_vehicles(l, st->lorry_model, NULL, &u) < 0) {
+    gdr_error_clear();
+    return 0; /* psg_stream_clusters refuses the stream */
+  }
+  const int i0 = cs->ntraffic;
+  if (i0 + u.n > PSG_MAXTRAFFIC) {
+    return 0;
+  }
+  for (int i = 0; i < u.n; i++) {
+    cs->veh[i0 + i] = u.v[i];
+    cs->tr[i0 + i] = (gdr_vbi_traffic){&cs->veh[i0 + i], l->speed, dt + u.offset[i] / l->speed,
+                                       cs->named_lanes ? 0.0 : cs->lane[l->lane].y, 0.0};
+    cs->lane_of[i0 + i] = l->lane;
+  }
+  cs->ntraffic += u.n;
+  return u.n;
 }
 
 void psg_stream_case(const psg_spec *base, long k, psg_spec *cs, long *group, int *real)
 {
   const psg_stream *st = &base->stream;
-  const gdr_lorry *l = &st->traffic->lorry[k];
+  const long a = st->cluster[k], b = st->cluster[k + 1];
+  const gdr_lorry *first = &st->traffic->lorry[a];
   if (cs != base) {
     *cs = *base;
   }
   cs->out_interval = 0.0;
-  if (st->model == PSG_STREAM_VEHICLES) {
-    cs->ntraffic = 1;
-    cs->veh[0] = st->veh[l->type];
-    cs->tr[0] = (gdr_vbi_traffic){&cs->veh[0], l->speed, 0.0, cs->tr[0].lateral, 0.0};
-  } else {
-    gdr_lorry_units u;
-    if (gdr_lorry_vehicles(l, st->lorry_model, NULL, &u) < 0) {
-      u.n = 0; /* FLM4's lorries always build (tested in the traffic module); not reached */
+  cs->ntraffic = 0;
+  for (long i = a; i < b; i++) {
+    const gdr_lorry *l = &st->traffic->lorry[i];
+    if (lorry_lines(st, l, l->entry_time - first->entry_time, cs) == 0) {
+      cs->ntraffic = 0;
+      break;
     }
-    cs->ntraffic = u.n;
-    for (int i = 0; i < u.n; i++) {
-      cs->veh[i] = u.v[i];
-      cs->tr[i] = (gdr_vbi_traffic){&cs->veh[i], l->speed, u.offset[i] / l->speed, 0.0, 0.0};
-    }
-  }
-  for (int i = 0; i < cs->ntraffic; i++) {
-    cs->lane_of[i] = 0;
-    cs->tr[i].lateral = base->named_lanes ? 0.0 : base->lane[0].y;
   }
   if (cs->has_road && cs->road.type == GDR_ROAD_ISO) {
-    cs->road.seed = l->road_seed >> 11; /* 53 bits: a *ROAD's SEED= can give it again */
+    cs->road.seed = first->road_seed >> 11; /* 53 bits: a *ROAD's SEED= can give it again */
   }
-  *group = l->type;
+  *group = st->arrival == GDR_ARRIVAL_POISSON ? b - a - 1 : first->type;
   *real = (int)k;
+}
+
+/* the time lorry l leaves its lane, from its entry: its length and the lane's at its speed */
+static double lorry_exit(const psg_spec *sp, const gdr_lorry *l)
+{
+  return l->entry_time + (sp->lane[l->lane].length + gdr_lorry_length(l)) / l->speed;
+}
+
+int psg_stream_clusters(const gdr_deck *d, psg_spec *sp)
+{
+  psg_stream *st = &sp->stream;
+  const gdr_traffic *t = st->traffic;
+  const gdr_deck_card *c = &d->cards[sp->card];
+  long n = 0;
+  double empty = -HUGE_VAL; /* when the bridge of the current crossing is empty again */
+  for (long i = 0; i < t->n; i++) {
+    const gdr_lorry *l = &t->lorry[i];
+    if (st->arrival == GDR_ARRIVAL_ALONE || l->entry_time >= empty + sp->free_time) {
+      st->cluster[n++] = i;
+      empty = -HUGE_VAL;
+    }
+    empty = fmax(empty, lorry_exit(sp, l));
+  }
+  st->cluster[n] = t->n;
+  st->ncluster = n;
+  psg_spec *cs = malloc(sizeof *cs);
+  GDR_CHECK(cs, GDR_ERR_NOMEM, "*TRAFFIC: out of memory");
+  int rc = 0;
+  for (long k = 0; k < n && rc == 0; k++) {
+    long g;
+    int r;
+    psg_stream_case(sp, k, cs, &g, &r);
+    int axles = 0;
+    for (int i = 0; i < cs->ntraffic; i++) {
+      axles += cs->veh[i].naxles;
+    }
+    if (cs->ntraffic == 0 || axles > GDR_VBI_MAXCONTACT) {
+      rc = gdr_deck_error(d, c->file, c->line, c->keyword,
+                          "lorries %ld ... %ld (from t = %.4g s) are on the bridge together: "
+                          "more than the %d vehicles and %d axles a crossing takes (a lower "
+                          "FLOW or a longer MIN HEADWAY)",
+                          st->cluster[k] + 1, st->cluster[k + 1], t->lorry[st->cluster[k]].entry_time,
+                          PSG_MAXTRAFFIC, GDR_VBI_MAXCONTACT);
+    }
+  }
+  free(cs);
+  return rc;
 }

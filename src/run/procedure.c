@@ -304,7 +304,7 @@ static const gdr_procedure proc_passage = {
     passage_report, passage_destroy, passage_plan};
 
 static const gdr_procedure proc_traffic = {
-    "TRAFFIC",      "a stream of lorries, each crossing alone: stresses and fatigue damage",
+    "TRAFFIC",      "a stream of lorries over the bridge: stresses and fatigue damage",
     NULL,           passage_modes_from,
     passage_run,    passage_write,
     passage_report, passage_destroy, passage_plan};

@@ -297,6 +297,10 @@ static double vtu_value(const char *vtu, const char *array, int elem)
   ck_assert_ptr_nonnull(p);
   double v = NAN;
   ck_assert_int_eq(fscanf(p, "%lf", &v), 1);
+  char rest[512];
+  while (fgets(rest, sizeof rest, p)) { /* all of it, so that the script never writes to a
+                                           closed pipe */
+  }
   ck_assert_int_eq(pclose(p), 0);
   return v;
 }
@@ -365,7 +369,7 @@ START_TEST(test_stress_interval)
     }
     missed += mx[1] < mx[0] || mn[1] > mn[0];
   }
-  ck_assert_int_gt(missed, 0);         /* the sampled envelope is not the full one */
+  ck_assert_int_gt(missed, 0);  /* the sampled envelope is not the full one */
   for (int r = 0; r < 4; r++) { /* the monitors (the first rows) counted at every step */
     ck_assert_str_eq(cell(&f3, r, "monitor"), cell(&f2, r, "monitor"));
     ck_assert_double_eq_tol(tu_csv_get(&f3, r, "damage"), tu_csv_get(&f2, r, "damage"),

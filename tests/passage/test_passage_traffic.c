@@ -9,7 +9,9 @@
  *  - traffic_stats.csv counts each type's lorries as lorries.csv does;
  *  - the FLM4 step of the deck draws its five lorries, and EN 1991-2's form of the step (the
  *    *TRAFFIC card with 1,000 lorries) reads;
- *  - ENVELOPE=NO (step 4) gives step 2's monitor DAFs and damage without the field output. */
+ *  - ENVELOPE=NO (step 4) gives step 2's monitor DAFs and damage without the field output;
+ *  - ARRIVAL=POISSON: a sparse stream (step 5) is step 2's lorries alone, and a crossing of a
+ *    dense one (step 6) in which lorries meet equals the *PASSAGE of its lorries together. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -211,7 +213,7 @@ START_TEST(test_stats_and_flm4)
     ck_assert_int_eq((int)tu_csv_get(&st, r, "lorries"),
                      n[strcmp(cell(&st, r, "type"), "HGV40") == 0 ? 0 : 1]);
   }
-  ck_assert_int_eq(f4.nrows, 12);
+  ck_assert_int_eq(f4.nrows, 6);
   for (int k = 0; k < f4.nrows; k++) {
     ck_assert_int_eq(strncmp(cell(&f4, k, "type"), "FLM4-", 5), 0);
   }
@@ -262,21 +264,19 @@ START_TEST(test_monitors_only)
   for (int c = 0; c < b.ncols; c++) {
     if (strncmp(b.header[c], "daf_", 4) == 0) {
       for (int k = 0; k < NLORRY; k++) {
-        same(tu_csv_get(&b, k, b.header[c]), tu_csv_get(&a, k, b.header[c]), 1e-12, b.header[c],
-             k);
+        same(tu_csv_get(&b, k, b.header[c]), tu_csv_get(&a, k, b.header[c]), 1e-12, b.header[c], k);
       }
       ndaf++;
     }
   }
   ck_assert_int_eq(ndaf, 8); /* BF_MID's seven quantities and the midspan deflection */
   for (int k = 0; k < NLORRY; k++) {
-    same(tu_csv_get(&b, k, "damage_BF_MID"), tu_csv_get(&a, k, "damage_BF_MID"), 1e-9, "damage",
-         k);
+    same(tu_csv_get(&b, k, "damage_BF_MID"), tu_csv_get(&a, k, "damage_BF_MID"), 1e-9, "damage", k);
   }
   same(tu_csv_get(&fb, 0, "damage"), tu_csv_get(&fa, 0, "damage"), 1e-9, "monitor damage", 0);
   same(tu_csv_get(&fb, 0, "damage_life"), tu_csv_get(&fa, 0, "damage_life"), 1e-9, "life", 0);
-  static const char *const absent[] = {"envelope.vtu", "extremes.csv", "damage.csv",
-                                       "damage.vtu", "hotspots.csv"};
+  static const char *const absent[] = {"envelope.vtu", "extremes.csv", "damage.csv", "damage.vtu",
+                                       "hotspots.csv"};
   for (int i = 0; i < 5; i++) {
     char path[1400];
     snprintf(path, sizeof path, "%s/step-4/%s", stream_out, absent[i]);
@@ -290,6 +290,86 @@ START_TEST(test_monitors_only)
 }
 END_TEST
 
+/* ARRIVAL=POISSON: at one lorry an hour (step 5) every lorry crosses alone again and its event
+ * row holds step 2's lorry row (ENVELOPE=NO there: its monitors' columns); in the dense
+ * two-lane stream (step 6) the lorries meet, and the event equals the *PASSAGE of all its
+ * lorries at their speeds and entry times in their lanes */
+START_TEST(test_poisson)
+{
+  run_both();
+  tu_csv lo, ev;
+  read_csv(stream_out, 2, "lorries.csv", &lo);
+  read_csv(stream_out, 5, "events.csv", &ev);
+  ck_assert_int_eq(ev.nrows, NLORRY);
+  for (int k = 0; k < NLORRY; k++) {
+    ck_assert_int_eq((int)tu_csv_get(&ev, k, "lorries"), 1);
+    int shared = 0;
+    for (int c = 1; c < lo.ncols; c++) { /* the columns of both but the lorry's number */
+      if (tu_csv_col(&ev, lo.header[c]) >= 0) {
+        const int dmg = strncmp(lo.header[c], "damage", 6) == 0;
+        if (dmg || strncmp(lo.header[c], "daf_", 4) == 0) { /* ENVELOPE=NO: other sums */
+          same(tu_csv_get(&ev, k, lo.header[c]), tu_csv_get(&lo, k, lo.header[c]),
+               dmg ? 1e-9 : 1e-12, lo.header[c], k);
+        } else {
+          ck_assert_str_eq(cell(&ev, k, lo.header[c]), cell(&lo, k, lo.header[c]));
+        }
+        shared++;
+      }
+    }
+    ck_assert_int_gt(shared, 12);
+  }
+  tu_csv_free(&lo);
+  tu_csv_free(&ev);
+  tu_csv el, de;
+  read_csv(stream_out, 6, "event_lorries.csv", &el);
+  read_csv(stream_out, 6, "events.csv", &de);
+  ck_assert_int_gt((int)tu_csv_get(&de, 0, "lorries"), 2);
+  char *text = tu_read_file(DECK, NULL);
+  char *step = strstr(text, "*STEP, NAME=MODES");
+  ck_assert_ptr_nonnull(step);
+  *step = '\0';
+  size_t cap = strlen(text) + 8192;
+  char *deck = malloc(cap);
+  int n = snprintf(deck, cap,
+                   "%s*ROAD, NAME=RE, CLASS=B, SEED=%s\n*STEP, NAME=MODES\n*FREQUENCY\n20\n"
+                   "*END STEP\n*STEP, NAME=EVENT\n*PASSAGE, FREQUENCY=MODES, COUPLING=SHELL, "
+                   "OUTPUT INTERVAL=0, ROAD=RE\n",
+                   text, cell(&de, 0, "seed"));
+  int nl = 0;
+  for (int r = 0; r < el.nrows && (int)tu_csv_get(&el, r, "event") == 1; r++, nl++) {
+    n += snprintf(deck + n, cap - (size_t)n, "%s, %s, %s, %s\n", cell(&el, r, "type"),
+                  cell(&el, r, "speed_kmh"), cell(&el, r, "entry_s"), cell(&el, r, "lane"));
+  }
+  ck_assert_int_eq(nl, (int)tu_csv_get(&de, 0, "lorries"));
+  snprintf(deck + n, cap - (size_t)n,
+           "*PASSAGE MONITOR\nBF_MID, ELEMENT AT, 19.5, -1.5, -2.275, BOTTOM\n*FATIGUE, "
+           "DETAIL=CUBIC, ELSET=BOTTOM_FLANGE, COMPONENT=SXX, SURFACES=BOTTOM\n*END STEP\n");
+  const char *out = run("traffic-event", tu_scratch_deck("traffic-event-deck", deck));
+  free(deck);
+  free(text);
+  tu_csv daf, ex, fat;
+  read_csv(out, 2, "daf.csv", &daf);
+  read_csv(out, 2, "extremes.csv", &ex);
+  read_csv(out, 2, "fatigue.csv", &fat);
+  for (int r = 0; r < daf.nrows; r++) {
+    char col[160];
+    snprintf(col, sizeof col, "daf_%s_%s", cell(&daf, r, "monitor"), cell(&daf, r, "quantity"));
+    same(tu_csv_get(&de, 0, col), tu_csv_get(&daf, r, "daf"), 1e-8, col, 0);
+  }
+  for (int r = 0; r < ex.nrows; r++) {
+    char col[160];
+    snprintf(col, sizeof col, "%s_%s_pa", cell(&ex, r, "quantity"), cell(&ex, r, "kind"));
+    same(tu_csv_get(&de, 0, col), tu_csv_get(&ex, r, "value_pa"), 1e-8, col, 0);
+  }
+  same(tu_csv_get(&de, 0, "damage_BF_MID"), tu_csv_get(&fat, 0, "damage"), 1e-8, "damage", 0);
+  tu_csv_free(&el);
+  tu_csv_free(&de);
+  tu_csv_free(&daf);
+  tu_csv_free(&ex);
+  tu_csv_free(&fat);
+}
+END_TEST
+
 static Suite *traffic_suite(void)
 {
   Suite *s = suite_create("passage_traffic");
@@ -299,6 +379,7 @@ static Suite *traffic_suite(void)
   tcase_add_test(tc, test_damage_sums);
   tcase_add_test(tc, test_stats_and_flm4);
   tcase_add_test(tc, test_monitors_only);
+  tcase_add_test(tc, test_poisson);
   suite_add_tcase(s, tc);
   return s;
 }

@@ -154,8 +154,10 @@ static int fatigue_fold(const psg_result *r, long k, sweep_env *e)
     e->fat_cycles = calloc(n, sizeof(double));
     GDR_CHECK(e->fat_elem && e->fat_surf && e->fat_damage && e->fat_cycles, GDR_ERR_NOMEM,
               "*PASSAGE SWEEP: out of memory for the damage of %ld element surfaces", r->nfat);
-    memcpy(e->fat_elem, r->fat_elem, sizeof(int) * (size_t)r->nfat);
-    memcpy(e->fat_surf, r->fat_surf, sizeof(int) * (size_t)r->nfat);
+    if (r->nfat > 0) { /* none without a set */
+      memcpy(e->fat_elem, r->fat_elem, sizeof(int) * (size_t)r->nfat);
+      memcpy(e->fat_surf, r->fat_surf, sizeof(int) * (size_t)r->nfat);
+    }
   }
   for (long s = 0; s < e->nfat; s++) {
     e->fat_damage[s] += r->fat_damage[s];
@@ -216,7 +218,9 @@ static int case_row(const psg_spec *cs, const psg_result *r, long k, long group,
     sw->daf = malloc(sizeof(double) * ((size_t)sw->ncase * r->ndaf + 1));
     sw->dyn = malloc(sizeof(double) * ((size_t)sw->ncase * r->ndaf + 1));
     GDR_CHECK(sw->dafname && sw->daf && sw->dyn, GDR_ERR_NOMEM, "*PASSAGE SWEEP: out of memory");
-    memcpy(sw->dafname, r->daf, sizeof(psg_daf) * (size_t)r->ndaf);
+    if (r->ndaf > 0) {
+      memcpy(sw->dafname, r->daf, sizeof(psg_daf) * (size_t)r->ndaf);
+    }
   }
   GDR_CHECK(r->ndaf == sw->ndaf, GDR_ERR_ARG, "*PASSAGE SWEEP: case %ld has %d DAFs, case 1 %d",
             k + 1, r->ndaf, sw->ndaf);

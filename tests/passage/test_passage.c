@@ -2038,7 +2038,7 @@ int main(void)
 {
   Suite *s = suite_create("passage");
   TCase *tc = tcase_create("passage");
-  tcase_set_timeout(tc, 120);
+  tcase_set_timeout(tc, 300); /* under the sanitizers beside the study suites */
   tcase_add_test(tc, test_laneload);
   tcase_add_test(tc, test_stress_operator);
   tcase_add_test(tc, test_slow_crossing);

@@ -251,7 +251,8 @@ static const gdr_keyword_spec specs[] = {
      "a fatigue strength curve (EN 1993-1-9 direct or shear stress curve of a detail category, "
      "or by points) with its partial factors"},
     {"FATIGUE", GDR_KW_STEP, 0, psg_fatigue_params, "none",
-     "fatigue damage of a *PASSAGE step: rainflow counting and Miner damage at the element "
+     "fatigue damage of a *PASSAGE or *TRAFFIC step (summed over the cases of a study): "
+     "rainflow counting and Miner damage at the element "
      "monitors and at every element and surface of a set"},
     {"LANE", GDR_KW_MODEL, 0, psg_lane_params,
      "with POINTS: 2 ... " PSG_STR(GDR_PASSAGE_MAX_LANE_POINTS) " lines x, y, z [m], the "

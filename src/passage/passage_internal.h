@@ -107,7 +107,7 @@ typedef struct psg_sweep {
 
 /* *TRAFFIC (traffic_deck.c): a stream of lorries, each crossing the bridge alone (EN 1991-2
  * §4.6.5: FLM4's lorries cross alone), as the cases of a study on one set-up. */
-enum psg_stream_model { PSG_STREAM_FLM4 = 0, PSG_STREAM_VEHICLES = 1 };
+enum psg_stream_model { PSG_STREAM_FLM4 = 0, PSG_STREAM_VEHICLES = 1, PSG_STREAM_WIM = 2 };
 #define PSG_STREAM_MAXLORRIES 100000 /* lorries of one *TRAFFIC step [-] */
 typedef struct psg_stream {
   int on;                                   /* the step is a *TRAFFIC [-] */
@@ -119,10 +119,13 @@ typedef struct psg_stream {
   double share[GDR_TRAFFIC_MAXTYPES];       /* as given (normalised by the stream) [-] */
   gdr_vehicle veh[GDR_TRAFFIC_MAXTYPES];    /* VEHICLES: each type's *VEHICLE [-] */
   gdr_traffic *traffic;                     /* the drawn lorries; owned [-] */
-  int arrival;                              /* enum gdr_traffic_arrival [-] */
+  int arrival;                              /* enum gdr_traffic_arrival; WIM: ALONE, or POISSON
+                                               for the recorded times [-] */
   double min_headway;                       /* POISSON: MIN HEADWAY [s] */
   int nlanes;                               /* lanes of the stream (psg_spec.lane) [-] */
-  double lane_share[GDR_TRAFFIC_MAXLANES];  /* their shares (LANE lines; one lane: 1) [-] */
+  double lane_share[GDR_TRAFFIC_MAXLANES];  /* their shares (LANE lines; one lane: 1); WIM:
+                                               the file's lane id of each [-] */
+  int lane_ids;                             /* the lanes came from LANE lines [-] */
   long ncluster;                            /* crossings: lorries alone, or groups of lorries
                                                on the bridge together (POISSON) [-] */
   long *cluster;                            /* ncluster + 1: first lorry of each; owned [-] */
@@ -253,6 +256,7 @@ enum {
   PSG_TP_LORRY_MODEL,
   PSG_TP_ARRIVAL,
   PSG_TP_MIN_HEADWAY,
+  PSG_TP_FILE,
   PSG_TP_COUNT
 };
 extern const gdr_param_spec psg_traffic_params[];

@@ -381,8 +381,9 @@ void psg_sweep_report(const gdr_model *m, const psg_spec *sp, const psg_result *
         most = st->cluster[k + 1] - st->cluster[k] > most ? st->cluster[k + 1] - st->cluster[k]
                                                           : most;
       }
-      fprintf(log, ", a Poisson stream in %ld crossings (up to %ld lorries together), on one "
-              "set-up:", st->ncluster, most);
+      fprintf(log, ", %s in %ld crossings (up to %ld lorries together), on one set-up:",
+              st->model == PSG_STREAM_WIM ? "at their recorded times" : "a Poisson stream",
+              st->ncluster, most);
     }
     for (int t = 0; t < sp->stream.ntypes; t++) {
       long n = 0;
@@ -409,7 +410,8 @@ void psg_sweep_report(const gdr_model *m, const psg_spec *sp, const psg_result *
             "  %-5s %s %9.4g MPa at element %d (%s; x %.2f, y %.2f, z %.2f m) in %s %d (%s%s%.4g "
             "km/h, road %s, lane %s)\n",
             comp_name[e->comp], kind_name[e->kind], e->v * 1e-6, m->elems[e->elem].id,
-            surf_name[e->surf], e->c[0], e->c[1], e->c[2], sp->stream.on ? "lorry" : "case",
+            surf_name[e->surf], e->c[0], e->c[1], e->c[2],
+            !sp->stream.on ? "case" : (psg_by_type(sp) ? "lorry" : "event"),
             e->it + 1, sp->stream.on ? sp->stream.type[row->type].name : "",
             sp->stream.on ? " at " : "", row->speed_kmh, row->road, sp->lane[row->lane].name);
   }
@@ -422,8 +424,8 @@ void psg_sweep_report(const gdr_model *m, const psg_spec *sp, const psg_result *
     }
     fprintf(log, "  DAF %s %s: largest %.4f in %s %ld (%.4g km/h, road %s)\n",
             sw->dafname[q].name, sw->dafname[q].qty, sw->daf[(size_t)best * sw->ndaf + q],
-            sp->stream.on ? "lorry" : "case", best + 1, sw->row[best].speed_kmh,
-            sw->row[best].road);
+            !sp->stream.on ? "case" : (psg_by_type(sp) ? "lorry" : "event"), best + 1,
+            sw->row[best].speed_kmh, sw->row[best].road);
   }
   double tmin = HUGE_VAL, tmax = 0.0;
   for (long k = 0; k < sw->ncase; k++) {

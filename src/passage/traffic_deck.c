@@ -24,10 +24,10 @@
 #define NOLIM 1, 0
 
 const gdr_param_spec psg_traffic_params[] = {
-    [PSG_TP_MODEL] = {"MODEL", GDR_PK_WORD, 0, NOLIM, "FLM4|VEHICLES", NULL, "FLM4",
+    [PSG_TP_MODEL] = {"MODEL", GDR_PK_WORD, 0, NOLIM, "FLM4|VEHICLES|WIM", NULL, "FLM4",
                       "the lorries: FLM4, the five equivalent lorries of EN 1991-2 Fatigue Load "
                       "Model 4 (Table 4.7); VEHICLES, the data lines' *VEHICLEs with their "
-                      "shares"},
+                      "shares; WIM, the lorries of a weigh-in-motion file (FILE=)"},
     [PSG_TP_COMPOSITION] = {"COMPOSITION", GDR_PK_WORD, 0, NOLIM,
                             "LONG DISTANCE|MEDIUM DISTANCE|LOCAL", NULL, "LONG DISTANCE",
                             "MODEL=FLM4: the traffic type of EN 1991-2 Table 4.7 giving the "
@@ -59,13 +59,16 @@ const gdr_param_spec psg_traffic_params[] = {
                             "MODEL=FLM4: DYNAMIC, pitching bodies on suspended axles (the "
                             "suspension of girder's HGV decks scaled to each axle's load); "
                             "FORCES, a constant force per axle"},
-    [PSG_TP_ARRIVAL] = {"ARRIVAL", GDR_PK_WORD, 0, NOLIM, "ALONE|POISSON", NULL, "ALONE",
+    [PSG_TP_ARRIVAL] = {"ARRIVAL", GDR_PK_WORD, 0, NOLIM, "ALONE|POISSON|RECORDED", NULL, "ALONE",
                         "ALONE: every lorry crosses alone (EN 1991-2 §4.6.5(1)); POISSON: "
                         "exponential headways at FLOW, lorries on the bridge together cross "
-                        "together"},
+                        "together; RECORDED (MODEL=WIM): at the file's times, likewise"},
     [PSG_TP_MIN_HEADWAY] = {"MIN HEADWAY", GDR_PK_REAL, 0, 0, 3600, NULL, "s", "0",
                             "ARRIVAL=POISSON: shortest time between two lorries of one lane (a "
                             "closer one is delayed to it)"},
+    [PSG_TP_FILE] = {"FILE", GDR_PK_TEXT, 0, NOLIM, NULL, NULL, "-",
+                     "MODEL=WIM: the weigh-in-motion CSV (time, lane, direction, speed, axle loads "
+                     "and spacings; docs/passage.md), relative to the deck's directory"},
     [PSG_TP_COUNT] = {NULL, 0, 0, 0, 0, NULL, NULL, NULL, NULL},
 };
 
@@ -90,7 +93,8 @@ static int stream_vehicles(const gdr_deck *d, const gdr_deck_card *c, psg_stream
   st->ntypes = 0;
   static const gdr_param_spec f[2] = {
       {"vehicle", GDR_PK_NAME, GDR_PF_REQUIRED, NOLIM, NULL, NULL, NULL, "a *VEHICLE"},
-      {"share", GDR_PK_REAL, GDR_PF_REQUIRED, 0, 1e9, NULL, "-", NULL, "its share"}};
+      {"share", GDR_PK_REAL, GDR_PF_REQUIRED, 0, 1e9, NULL, "-", NULL,
+       "its share; MODEL=WIM: the file's lane id"}};
   for (int line = 0; line < c->ndata; line++) {
     const gdr_deck_line *dl = &c->data[line];
     if (is_lane_line(dl)) {
@@ -194,7 +198,8 @@ static int stream_lanes(const gdr_deck *d, const gdr_model *m, const gdr_deck_ca
   static const gdr_param_spec f[3] = {
       {"LANE", GDR_PK_WORD, GDR_PF_REQUIRED, NOLIM, "LANE", NULL, NULL, "the word LANE"},
       {"lane", GDR_PK_NAME, GDR_PF_REQUIRED, NOLIM, NULL, NULL, NULL, "a *LANE or a centre y"},
-      {"share", GDR_PK_REAL, GDR_PF_REQUIRED, 0, 1e9, NULL, "-", NULL, "its share"}};
+      {"share", GDR_PK_REAL, GDR_PF_REQUIRED, 0, 1e9, NULL, "-", NULL,
+       "its share; MODEL=WIM: the file's lane id"}};
   sp->nlanes = 0;
   for (int i = 0; i < c->ndata; i++) {
     const gdr_deck_line *dl = &c->data[i];
@@ -217,6 +222,7 @@ static int stream_lanes(const gdr_deck *d, const gdr_model *m, const gdr_deck_ca
     st->lane_share[sp->nlanes] = fv[2].real;
     GDR_CALL(stream_lane(d, m, c, dl->file, dl->line, fv[1].text, sp));
   }
+  st->lane_ids = sp->nlanes > 0;
   if (sp->nlanes == 0) {
     st->lane_share[0] = 1.0;
     GDR_CALL(stream_lane(d, m, c, c->file, c->line, v->given ? v->text : "0", sp));
@@ -291,6 +297,71 @@ static int stream_draw(const gdr_deck *d, const gdr_deck_card *c, const gdr_para
   return 0;
 }
 
+/* MODEL=WIM: the file's lorries (their seeds from SEED), each lane id onto the lane of the LANE
+ * line whose third field it is (or, with one lane, onto it when the file has one lane id), the
+ * direction the lane's */
+static int stream_wim(const gdr_deck *d, const gdr_deck_card *c, const gdr_param_value *tv,
+                      psg_spec *sp)
+{
+  psg_stream *st = &sp->stream;
+  static const int drawn[] = {PSG_TP_COMPOSITION, PSG_TP_LORRIES, PSG_TP_FLOW, PSG_TP_DURATION,
+                              PSG_TP_SPEED,       PSG_TP_SPEED_SD, PSG_TP_SPEED_MIN,
+                              PSG_TP_SPEED_MAX,   PSG_TP_MIN_HEADWAY};
+  for (size_t i = 0; i < sizeof drawn / sizeof drawn[0]; i++) {
+    if (tv[drawn[i]].given) {
+      return gdr_deck_error(d, c->file, c->line, c->keyword,
+                            "%s= is for a drawn stream: MODEL=WIM takes its lorries from FILE=",
+                            psg_traffic_params[drawn[i]].name);
+    }
+  }
+  if (!tv[PSG_TP_FILE].given) {
+    return gdr_deck_error(d, c->file, c->line, c->keyword, "MODEL=WIM needs FILE=");
+  }
+  char path[1024];
+  const char *base = d->files[c->file], *slash = strrchr(base, '/'), *f = tv[PSG_TP_FILE].text;
+  if (f[0] == '/' || !slash) {
+    snprintf(path, sizeof path, "%s", f);
+  } else {
+    snprintf(path, sizeof path, "%.*s/%s", (int)(slash - base), base, f);
+  }
+  int rc = gdr_traffic_wim_read(path, st->seed, &st->traffic);
+  if (rc < 0) {
+    char msg[GDR_ERROR_LEN];
+    snprintf(msg, sizeof msg, "%s", gdr_error_last());
+    gdr_error_clear();
+    return gdr_deck_error(d, c->file, c->line, c->keyword, "FILE=%s: %s", f, msg);
+  }
+  gdr_traffic *t = st->traffic;
+  GDR_CHECK(t->n <= PSG_STREAM_MAXLORRIES, GDR_ERR_PARSE, "%s:%d: *TRAFFIC: FILE=%s has %ld "
+            "lorries; at most %d", d->files[c->file], c->line, f, t->n, PSG_STREAM_MAXLORRIES);
+  st->ntypes = 1;
+  memset(&st->type[0], 0, sizeof st->type[0]);
+  snprintf(st->type[0].name, sizeof st->type[0].name, "WIM");
+  for (long i = 0; i < t->n; i++) {
+    gdr_lorry *l = &t->lorry[i];
+    int lane = -1;
+    for (int k = 0; k < sp->nlanes; k++) {
+      const int id = (int)st->lane_share[k]; /* WIM: a LANE line's third field is the lane id */
+      lane = (sp->nlanes == 1 && st->lane_ids == 0) || id == l->lane ? k : lane;
+    }
+    if (lane < 0 || (st->lane_ids == 0 && l->lane != t->lorry[0].lane)) {
+      return gdr_deck_error(d, c->file, c->line, c->keyword,
+                            "FILE=%s: lorry %ld is in the file's lane %d, which no LANE line "
+                            "(LANE, lane, the file's lane id) names",
+                            f, i + 1, l->lane);
+    }
+    if (l->direction != (sp->lane[lane].backward ? -1 : 1)) {
+      return gdr_deck_error(d, c->file, c->line, c->keyword,
+                            "FILE=%s: lorry %ld drives in direction %d on lane %s, which runs %s",
+                            f, i + 1, l->direction, sp->lane[lane].name,
+                            sp->lane[lane].backward ? "BACKWARD (-1)" : "FORWARD (1)");
+    }
+    l->lane = lane;
+    l->type = 0;
+  }
+  return 0;
+}
+
 int psg_stream_read(const gdr_deck *d, const gdr_model *m, const gdr_deck_card *c,
                     const gdr_param_value *tv, psg_spec *sp)
 {
@@ -305,21 +376,40 @@ int psg_stream_read(const gdr_deck *d, const gdr_model *m, const gdr_deck_card *
   st->lorry_model = tv[PSG_TP_LORRY_MODEL].given && tv[PSG_TP_LORRY_MODEL].integer == 1
                         ? GDR_LORRY_FORCES
                         : GDR_LORRY_DYNAMIC;
-  const int flm4 = st->model == PSG_STREAM_FLM4;
-  if (!flm4 && (tv[PSG_TP_COMPOSITION].given || tv[PSG_TP_LORRY_MODEL].given)) {
+  const int flm4 = st->model == PSG_STREAM_FLM4, wim = st->model == PSG_STREAM_WIM;
+  const int arr = tv[PSG_TP_ARRIVAL].given ? tv[PSG_TP_ARRIVAL].integer : 0;
+  if (arr == 2 ? !wim : (wim && arr == 1)) {
+    return gdr_deck_error(d, c->file, c->line, c->keyword,
+                          "ARRIVAL=%s: RECORDED takes a WIM file's times, POISSON draws them "
+                          "(MODEL=FLM4 or VEHICLES)",
+                          tv[PSG_TP_ARRIVAL].text);
+  }
+  st->arrival = arr == 0 ? GDR_ARRIVAL_ALONE : GDR_ARRIVAL_POISSON;
+  if (!wim && tv[PSG_TP_FILE].given) {
+    return gdr_deck_error(d, c->file, c->line, c->keyword, "FILE= applies to MODEL=WIM only");
+  }
+  if (!flm4 && tv[PSG_TP_COMPOSITION].given) {
     return gdr_deck_error(d, c->file, c->line, c->keyword,
                           "%s= applies to MODEL=FLM4 only (MODEL=VEHICLES takes the *VEHICLEs "
                           "as they are)",
-                          tv[PSG_TP_COMPOSITION].given ? "COMPOSITION" : "LORRY MODEL");
+                          "COMPOSITION");
   }
-  for (int i = 0; flm4 && i < c->ndata; i++) {
+  if (st->model == PSG_STREAM_VEHICLES && tv[PSG_TP_LORRY_MODEL].given) {
+    return gdr_deck_error(d, c->file, c->line, c->keyword,
+                          "LORRY MODEL= applies to MODEL=FLM4 and WIM (MODEL=VEHICLES takes the "
+                          "*VEHICLEs as they are)");
+  }
+  for (int i = 0; (flm4 || wim) && i < c->ndata; i++) {
     if (!is_lane_line(&c->data[i])) {
       return gdr_deck_error(d, c->data[i].file, c->data[i].line, c->keyword,
-                            "MODEL=FLM4 takes LANE lines only (vehicle, share lines are for "
-                            "MODEL=VEHICLES)");
+                            "MODEL=%s takes LANE lines only (vehicle, share lines are for "
+                            "MODEL=VEHICLES)",
+                            flm4 ? "FLM4" : "WIM");
     }
   }
-  if (flm4) {
+  if (wim) {
+    /* the file's lorries, below */
+  } else if (flm4) {
     st->ntypes = GDR_FLM4_NLORRY;
     for (int k = 0; k < GDR_FLM4_NLORRY; k++) {
       GDR_CALL(gdr_flm4_lorry(k + 1, &st->type[k]));
@@ -328,7 +418,9 @@ int psg_stream_read(const gdr_deck *d, const gdr_model *m, const gdr_deck_card *
   } else {
     GDR_CALL(stream_vehicles(d, c, st));
   }
-  GDR_CALL(stream_speeds(d, c, tv, st));
+  if (!wim) {
+    GDR_CALL(stream_speeds(d, c, tv, st));
+  }
   double seed = tv[PSG_TP_SEED].given ? tv[PSG_TP_SEED].real : 1.0;
   if (seed != floor(seed)) {
     return gdr_deck_error(d, c->file, c->line, c->keyword, "SEED=%s: a whole number",
@@ -336,7 +428,11 @@ int psg_stream_read(const gdr_deck *d, const gdr_model *m, const gdr_deck_card *
   }
   st->seed = (unsigned long long)seed;
   GDR_CALL(stream_lanes(d, m, c, &tv[PSG_TP_LANE], sp));
-  GDR_CALL(stream_draw(d, c, tv, st));
+  if (wim) {
+    GDR_CALL(stream_wim(d, c, tv, sp));
+  } else {
+    GDR_CALL(stream_draw(d, c, tv, st));
+  }
   st->ncluster = 1; /* lorry 0 alone stands for the traffic until psg_stream_clusters */
   st->cluster = malloc(sizeof(long) * (size_t)(st->traffic->n + 1));
   GDR_CHECK(st->cluster, GDR_ERR_NOMEM, "*TRAFFIC: out of memory");

@@ -11,7 +11,9 @@
  *    *TRAFFIC card with 1,000 lorries) reads;
  *  - ENVELOPE=NO (step 4) gives step 2's monitor DAFs and damage without the field output;
  *  - ARRIVAL=POISSON: a sparse stream (step 5) is step 2's lorries alone, and a crossing of a
- *    dense one (step 6) in which lorries meet equals the *PASSAGE of its lorries together. */
+ *    dense one (step 6) in which lorries meet equals the *PASSAGE of its lorries together;
+ *  - MODEL=WIM (steps 7, 8): recorded lorries as axle forces, alone and at their times, equal
+ *    the *PASSAGE of their axles. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -370,6 +372,104 @@ START_TEST(test_poisson)
 }
 END_TEST
 
+/* input/verification/traffic-wim.csv, as the test reads it: time [s], lane (1 LF, 2 LB), speed
+ * [km/h], axle loads [kN], axle positions behind the front axle [m] */
+typedef struct wim_row {
+  double t;
+  int lane;
+  double kmh;
+  int naxles;
+  double kn[3], pos[3];
+} wim_row;
+static const wim_row WIM[4] = {{0.0, 1, 72.0, 2, {60, 110}, {0, 4.8}},
+                               {30.0, 2, 85.0, 3, {70, 120, 120}, {0, 4.2, 5.5}},
+                               {95.0, 1, 64.0, 3, {65, 115, 95}, {0, 3.6, 9.6}},
+                               {96.5, 1, 80.0, 2, {55, 100}, {0, 5.0}}};
+
+/* a *PASSAGE of WIM lorries [a, b) as axle forces (LORRY MODEL=FORCES), entering at their times
+ * after lorry a's, on the road of seed; its step directory */
+static const char *wim_alone(int a, int b, const char *seed, const char *tag)
+{
+  char *text = tu_read_file(DECK, NULL);
+  char *step = strstr(text, "*STEP, NAME=MODES");
+  ck_assert_ptr_nonnull(step);
+  *step = '\0';
+  size_t cap = strlen(text) + 8192;
+  char *deck = malloc(cap);
+  int n = snprintf(deck, cap, "%s*ROAD, NAME=RW, CLASS=B, SEED=%s\n", text, seed);
+  for (int i = a; i < b; i++) {
+    for (int k = 0; k < WIM[i].naxles; k++) {
+      n += snprintf(deck + n, cap - (size_t)n, "*VEHICLE, NAME=W%d_%d, TYPE=FORCE\n%.17g\n", i, k,
+                    WIM[i].kn[k] * 1e3);
+    }
+  }
+  n += snprintf(deck + n, cap - (size_t)n,
+                "*STEP, NAME=MODES\n*FREQUENCY\n20\n*END STEP\n*STEP, NAME=WIM\n*PASSAGE, "
+                "FREQUENCY=MODES, COUPLING=SHELL, OUTPUT INTERVAL=0, ROAD=RW\n");
+  for (int i = a; i < b; i++) {
+    const double v = WIM[i].kmh / 3.6;
+    for (int k = 0; k < WIM[i].naxles; k++) {
+      n += snprintf(deck + n, cap - (size_t)n, "W%d_%d, %.17g, %.17g, %s\n", i, k, WIM[i].kmh,
+                    WIM[i].t - WIM[a].t + WIM[i].pos[k] / v, WIM[i].lane == 1 ? "LF" : "LB");
+    }
+  }
+  snprintf(deck + n, cap - (size_t)n,
+           "*PASSAGE MONITOR\nBF_MID, ELEMENT AT, 19.5, -1.5, -2.275, BOTTOM\n*END STEP\n");
+  const char *out = run(tag, tu_scratch_deck(tag, deck));
+  free(deck);
+  free(text);
+  return out;
+}
+
+/* row r of a stream's table against the *PASSAGE step 2 in out: DAFs and extremes */
+static void same_crossing(const tu_csv *t, int r, const char *out)
+{
+  tu_csv daf, ex;
+  read_csv(out, 2, "daf.csv", &daf);
+  read_csv(out, 2, "extremes.csv", &ex);
+  for (int q = 0; q < daf.nrows; q++) {
+    char col[160];
+    snprintf(col, sizeof col, "daf_%s_%s", cell(&daf, q, "monitor"), cell(&daf, q, "quantity"));
+    same(tu_csv_get(t, r, col), tu_csv_get(&daf, q, "daf"), 1e-8, col, r);
+  }
+  for (int q = 0; q < ex.nrows; q++) {
+    char col[160];
+    snprintf(col, sizeof col, "%s_%s_pa", cell(&ex, q, "quantity"), cell(&ex, q, "kind"));
+    same(tu_csv_get(t, r, col), tu_csv_get(&ex, q, "value_pa"), 1e-8, col, r);
+  }
+  tu_csv_free(&daf);
+  tu_csv_free(&ex);
+}
+
+/* MODEL=WIM with axle forces: each recorded lorry alone (step 7) is the *PASSAGE of its axle
+ * forces at its speed in its lane; at the recorded times (step 8) lorries 3 and 4 cross together,
+ * as the *PASSAGE of both */
+START_TEST(test_wim)
+{
+  run_both();
+  tu_csv lo, ev;
+  read_csv(stream_out, 7, "lorries.csv", &lo);
+  read_csv(stream_out, 8, "events.csv", &ev);
+  ck_assert_int_eq(lo.nrows, 4);
+  for (int i = 0; i < 4; i++) {
+    char tag[32];
+    snprintf(tag, sizeof tag, "traffic-wim-%d", i + 1);
+    ck_assert_str_eq(cell(&lo, i, "lane"), WIM[i].lane == 1 ? "LF" : "LB");
+    double kn = 0.0;
+    for (int k = 0; k < WIM[i].naxles; k++) {
+      kn += WIM[i].kn[k];
+    }
+    same(tu_csv_get(&lo, i, "gross_weight_kn"), kn, 1e-12, "gross weight", i);
+    same_crossing(&lo, i, wim_alone(i, i + 1, cell(&lo, i, "seed"), tag));
+  }
+  ck_assert_int_eq(ev.nrows, 3);
+  ck_assert_int_eq((int)tu_csv_get(&ev, 2, "lorries"), 2);
+  same_crossing(&ev, 2, wim_alone(2, 4, cell(&ev, 2, "seed"), "traffic-wim-event"));
+  tu_csv_free(&lo);
+  tu_csv_free(&ev);
+}
+END_TEST
+
 static Suite *traffic_suite(void)
 {
   Suite *s = suite_create("passage_traffic");
@@ -380,6 +480,7 @@ static Suite *traffic_suite(void)
   tcase_add_test(tc, test_stats_and_flm4);
   tcase_add_test(tc, test_monitors_only);
   tcase_add_test(tc, test_poisson);
+  tcase_add_test(tc, test_wim);
   suite_add_tcase(s, tc);
   return s;
 }

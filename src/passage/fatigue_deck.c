@@ -73,7 +73,8 @@ const gdr_param_spec psg_fatigue_params[] = {
                  "design life the damage is scaled to, with LORRIES PER YEAR"},
     [FT_PER_YEAR] = {"LORRIES PER YEAR", GDR_PK_REAL, GDR_PF_GT_MIN, 0, 1e9, NULL, "1/year",
                      "none (with DESIGN LIFE)", "crossings like the step's per year (with DESIGN LIFE): the damage "
-                     "of one crossing of the step's vehicles times this times the life"},
+                     "of one crossing of the step's vehicles times this times the life; a "
+                     "sweep's mean case, a *TRAFFIC stream's mean lorry"},
     [FT_HOTSPOTS] = {"HOTSPOTS", GDR_PK_INT, 0, 1, 100000, NULL, "-", "20",
                      "the worst element surfaces listed in hotspots.csv"},
     [FT_COUNT] = END,

@@ -1340,7 +1340,10 @@ int psg_parse(const gdr_deck *d, const gdr_model *m, int step, psg_spec *sp)
       GDR_CALL(psg_fatigue_read(d, m, i, &sp->fat));
     }
   }
-  sp->fat.crossings = psg_ncase(sp) > 0 ? (double)psg_ncase(sp) : 1.0;
+  /* the crossings the damage is summed over: a stream's lorries (several may cross together),
+   * a sweep's cases, or the one crossing */
+  sp->fat.crossings = sp->stream.on ? (double)sp->stream.traffic->n
+                                    : (psg_ncase(sp) > 0 ? (double)psg_ncase(sp) : 1.0);
   if (!sp->envelope && sp->fat.on && sp->fat.elset >= 0) {
     const gdr_deck_card *fc = &d->cards[sp->fat.card];
     return gdr_deck_error(d, fc->file, fc->line, fc->keyword,

@@ -325,7 +325,8 @@ START_TEST(test_poisson)
   tu_csv el, de;
   read_csv(stream_out, 6, "event_lorries.csv", &el);
   read_csv(stream_out, 6, "events.csv", &de);
-  ck_assert_int_gt((int)tu_csv_get(&de, 0, "lorries"), 2);
+  ck_assert_int_eq(de.nrows, 1);
+  ck_assert_int_eq((int)tu_csv_get(&de, 0, "lorries"), 6);
   char *text = tu_read_file(DECK, NULL);
   char *step = strstr(text, "*STEP, NAME=MODES");
   ck_assert_ptr_nonnull(step);
@@ -364,6 +365,12 @@ START_TEST(test_poisson)
     same(tu_csv_get(&de, 0, col), tu_csv_get(&ex, r, "value_pa"), 1e-8, col, 0);
   }
   same(tu_csv_get(&de, 0, "damage_BF_MID"), tu_csv_get(&fat, 0, "damage"), 1e-8, "damage", 0);
+  /* the life scales the stream's damage per lorry, not per event: 6 lorries in one event */
+  tu_csv sf;
+  read_csv(stream_out, 6, "fatigue.csv", &sf);
+  same(tu_csv_get(&sf, 0, "damage_life"), tu_csv_get(&sf, 0, "damage") / 6.0 * 5e5 * 100.0, 1e-12,
+       "life damage", 0);
+  tu_csv_free(&sf);
   tu_csv_free(&el);
   tu_csv_free(&de);
   tu_csv_free(&daf);

@@ -1224,6 +1224,7 @@ static int check_stream(const gdr_deck *d, const psg_spec *sp)
   const psg_stream *st = &sp->stream;
   psg_spec *cs = malloc(sizeof *cs);
   GDR_CHECK(cs, GDR_ERR_NOMEM, "*TRAFFIC: out of memory");
+  *cs = *sp; /* each case rewrites the traffic and the road seed only */
   int rc = 0;
   for (long k = 0; k < st->ncluster && rc == 0; k++) {
     long g;

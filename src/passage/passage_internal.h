@@ -237,10 +237,10 @@ int psg_sweep_check(const gdr_deck *d, const psg_spec *sp,
 /* *TRAFFIC (traffic_deck.c): its own parameters (after *PASSAGE's in the keyword's table, which
  * passage_deck.c puts together); the stream of the *TRAFFIC card c (its own parameters' values
  * tv) into sp->stream, drawn, with its lane as sp's only lane (LANE=: a *LANE, or the centre y
- * of a straight lane along x) and lorry 0 as sp's traffic; psg_stream_case: lorry k as a spec
- * (a copy of base whose traffic is that lorry's vehicles at its speed on its road realisation),
- * its group the lorry's type. psg_stream_check: every lorry's crossing checked as a *PASSAGE's
- * own (errors at the card). */
+ * of a straight lane along x) and lorry 0 as sp's traffic; psg_stream_case: crossing k (a
+ * lorry alone, or the lorries of an event) into cs, which is base or a copy of it and of which
+ * only the traffic and the road seed are rewritten; its group the lorry's type (POISSON: the
+ * lorries together less one). */
 enum {
   PSG_TP_MODEL,
   PSG_TP_COMPOSITION,
@@ -273,6 +273,9 @@ int psg_stream_clusters(const gdr_deck *d, psg_spec *sp);
 static inline void psg_case_of(const psg_spec *base, long k, psg_spec *cs, long *group, int *real)
 {
   if (base->stream.on) {
+    if (cs != base) {
+      *cs = *base;
+    }
     psg_stream_case(base, k, cs, group, real);
   } else {
     psg_sweep_case(base, k, cs, group, real);

@@ -264,7 +264,9 @@ static int stream_draw(const gdr_deck *d, const gdr_deck_card *c, const gdr_para
   s.count = tv[PSG_TP_LORRIES].given ? tv[PSG_TP_LORRIES].integer : 0;
   s.flow = tv[PSG_TP_FLOW].given ? tv[PSG_TP_FLOW].real / 3600.0 : 0.0;
   s.duration = by_flow ? tv[PSG_TP_DURATION].real * 3600.0 : 0.0;
-  if (by_flow && !poisson && !(floor(s.flow * s.duration + 0.5) >= 1.0 &&
+  /* ALONE takes round(FLOW x DURATION) lorries, POISSON about as many: either is bounded
+   * before a lorry is drawn */
+  if (by_flow && !(floor(s.flow * s.duration + 0.5) >= 1.0 &&
                    floor(s.flow * s.duration + 0.5) <= PSG_STREAM_MAXLORRIES)) {
     return gdr_deck_error(d, c->file, c->line, c->keyword,
                           "FLOW x DURATION gives %.0f lorries: 1 ... %d",
@@ -476,9 +478,6 @@ void psg_stream_case(const psg_spec *base, long k, psg_spec *cs, long *group, in
   const psg_stream *st = &base->stream;
   const long a = st->cluster[k], b = st->cluster[k + 1];
   const gdr_lorry *first = &st->traffic->lorry[a];
-  if (cs != base) {
-    *cs = *base;
-  }
   cs->out_interval = 0.0;
   cs->ntraffic = 0;
   for (long i = a; i < b; i++) {
@@ -520,6 +519,7 @@ int psg_stream_clusters(const gdr_deck *d, psg_spec *sp)
   st->ncluster = n;
   psg_spec *cs = malloc(sizeof *cs);
   GDR_CHECK(cs, GDR_ERR_NOMEM, "*TRAFFIC: out of memory");
+  *cs = *sp; /* each case rewrites the traffic and the road seed only */
   int rc = 0;
   for (long k = 0; k < n && rc == 0; k++) {
     long g;

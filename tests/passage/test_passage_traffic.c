@@ -9,7 +9,8 @@
  *  - traffic_stats.csv counts each type's lorries as lorries.csv does;
  *  - the FLM4 step of the deck draws its five lorries, and EN 1991-2's form of the step (the
  *    *TRAFFIC card with 1,000 lorries) reads;
- *  - ENVELOPE=NO (step 4) gives step 2's monitor DAFs and damage without the field output;
+ *  - ENVELOPE=NO (step 4) gives step 2's monitor DAFs and damage without the field output, and
+ *    on a *PASSAGE of its own the envelope's monitors and DAFs;
  *  - ARRIVAL=POISSON: a sparse stream (step 5) is step 2's lorries alone, and a crossing of a
  *    dense one (step 6) in which lorries meet equals the *PASSAGE of its lorries together;
  *  - MODEL=WIM (steps 7, 8): recorded lorries as axle forces, alone and at their times, equal
@@ -18,6 +19,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "../testutil.h"
 
@@ -292,6 +294,66 @@ START_TEST(test_monitors_only)
 }
 END_TEST
 
+/* ENVELOPE=NO on a *PASSAGE of its own: the monitors' histories and DAFs of the envelope's run,
+ * a summary without the envelope's peak, no field file */
+START_TEST(test_passage_monitors_only)
+{
+  char *text = tu_read_file(DECK, NULL);
+  char *step = strstr(text, "*STEP, NAME=MODES");
+  ck_assert_ptr_nonnull(step);
+  *step = '\0';
+  static const char *const body =
+      "HGV40, 75.0, 0.0, LF\n*PASSAGE MONITOR\nBF_MID, ELEMENT AT, 19.5, -1.5, -2.275, BOTTOM\n"
+      "W_MID, NODE AT, 20.0, 0.0, 0.0\n*END STEP\n";
+  size_t cap = strlen(text) + 4096;
+  char *deck = malloc(cap);
+  snprintf(deck, cap,
+           "%s*STEP, NAME=MODES\n*FREQUENCY\n20\n*END STEP\n*STEP, NAME=FULL\n*PASSAGE, "
+           "FREQUENCY=MODES, COUPLING=SHELL, OUTPUT INTERVAL=0, ROAD=ISO_B\n%s*STEP, NAME=MON\n"
+           "*PASSAGE, FREQUENCY=MODES, COUPLING=SHELL, ENVELOPE=NO, ROAD=ISO_B\n%s",
+           text, body, body);
+  const char *out = run("passage-monitors", tu_scratch_deck("passage-monitors-deck", deck));
+  free(deck);
+  free(text);
+  tu_csv m2, m3, d2, d3, s3;
+  read_csv(out, 2, "monitors.csv", &m2);
+  read_csv(out, 3, "monitors.csv", &m3);
+  read_csv(out, 2, "daf.csv", &d2);
+  read_csv(out, 3, "daf.csv", &d3);
+  read_csv(out, 3, "summary.csv", &s3);
+  ck_assert_int_eq(m2.nrows, m3.nrows);
+  ck_assert_int_eq(m2.ncols, m3.ncols);
+  for (int c = 0; c < m2.ncols; c++) {
+    double scale = 0.0;
+    for (int r = 0; r < m2.nrows; r++) {
+      scale = fmax(scale, fabs(m2.v[(size_t)r * m2.ncols + c]));
+    }
+    for (int r = 0; r < m2.nrows; r++) {
+      ck_assert_msg(fabs(m3.v[(size_t)r * m3.ncols + c] - m2.v[(size_t)r * m2.ncols + c]) <=
+                        1e-9 * scale,
+                    "%s, row %d", m2.header[c], r);
+    }
+  }
+  ck_assert_int_eq(d2.nrows, d3.nrows);
+  for (int r = 0; r < d2.nrows; r++) {
+    same(tu_csv_get(&d3, r, "daf"), tu_csv_get(&d2, r, "daf"), 1e-9, cell(&d2, r, "quantity"), r);
+  }
+  ck_assert_int_lt(tu_csv_col(&s3, "sxx_max_pa"), 0);
+  ck_assert_int_ge(tu_csv_col(&s3, "t_monitors_s"), 0);
+  static const char *const absent[] = {"envelope.vtu", "extremes.csv", "passage.pvd"};
+  for (int i = 0; i < 3; i++) {
+    char path[1400];
+    snprintf(path, sizeof path, "%s/step-3/%s", out, absent[i]);
+    ck_assert_msg(access(path, F_OK) != 0, "%s written with ENVELOPE=NO", absent[i]);
+  }
+  tu_csv_free(&m2);
+  tu_csv_free(&m3);
+  tu_csv_free(&d2);
+  tu_csv_free(&d3);
+  tu_csv_free(&s3);
+}
+END_TEST
+
 /* ARRIVAL=POISSON: at one lorry an hour (step 5) every lorry crosses alone again and its event
  * row holds step 2's lorry row (ENVELOPE=NO there: its monitors' columns); in the dense
  * two-lane stream (step 6) the lorries meet, and the event equals the *PASSAGE of all its
@@ -486,6 +548,7 @@ static Suite *traffic_suite(void)
   tcase_add_test(tc, test_damage_sums);
   tcase_add_test(tc, test_stats_and_flm4);
   tcase_add_test(tc, test_monitors_only);
+  tcase_add_test(tc, test_passage_monitors_only);
   tcase_add_test(tc, test_poisson);
   tcase_add_test(tc, test_wim);
   suite_add_tcase(s, tc);

@@ -53,6 +53,15 @@ char *tu_read_file(const char *path, long *n)
   return s;
 }
 
+char *tu_deck_model(const char *path)
+{
+  char *text = tu_read_file(path, NULL);
+  char *step = strstr(text, "\n*STEP");
+  ck_assert_msg(step != NULL, "%s: no *STEP", path);
+  step[1] = '\0';
+  return text;
+}
+
 const char *tu_scratch_deck(const char *tag, const char *text)
 {
   const char *dir = tu_scratch_dir(tag);

@@ -23,6 +23,8 @@ int tu_write_file(const char *path, const char *text);
 char *tu_read_file(const char *path, long *n);
 /* text written as deck.inp into the scratch directory of tag: its path (kept until exit). */
 const char *tu_scratch_deck(const char *tag, const char *text);
+/* The model data of the deck at path: its text before the first *STEP card (malloc'd). */
+char *tu_deck_model(const char *path);
 
 /* Run "girder <args>" with stdout+stderr captured into *output (malloc'd, caller frees);
  * returns the exit status (or -1 if the process did not exit normally). */

@@ -54,10 +54,7 @@ static void run_both(void)
     return;
   }
   sweep_out = run("passage-sweep", DECK);
-  char *text = tu_read_file(DECK, NULL);
-  char *step = strstr(text, "*STEP, NAME=MODES");
-  ck_assert_ptr_nonnull(step);
-  *step = '\0';
+  char *text = tu_deck_model(DECK);
   size_t cap = strlen(text) + 16384;
   char *deck = malloc(cap);
   int n = snprintf(deck, cap, "%s", text);
@@ -307,10 +304,7 @@ static double vtu_value(const char *vtu, const char *array, int elem)
 
 START_TEST(test_stress_interval)
 {
-  char *text = tu_read_file(DECK, NULL);
-  char *step = strstr(text, "*STEP, NAME=MODES");
-  ck_assert_ptr_nonnull(step);
-  *step = '\0';
+  char *text = tu_deck_model(DECK);
   static const char *const pass = "*PASSAGE, FREQUENCY=MODES, MODES=15, COUPLING=SHELL, DT=0.004, "
                                   "FREE=0.5, OUTPUT INTERVAL=0.048";
   static const char *const body = "HGV40, 80.0, 0.0, LF\n*PASSAGE MONITOR\n"

@@ -64,10 +64,7 @@ static void run_both(void)
   tu_csv lo;
   read_csv(stream_out, 2, "lorries.csv", &lo);
   ck_assert_int_eq(lo.nrows, NLORRY);
-  char *text = tu_read_file(DECK, NULL);
-  char *step = strstr(text, "*STEP, NAME=MODES");
-  ck_assert_ptr_nonnull(step);
-  *step = '\0';
+  char *text = tu_deck_model(DECK);
   size_t cap = strlen(text) + 16384;
   char *deck = malloc(cap);
   int n = snprintf(deck, cap, "%s", text);
@@ -228,10 +225,7 @@ START_TEST(test_stats_and_flm4)
   const char *dir = tu_scratch_dir("traffic-form");
   char path[1200], args[1400], *log = NULL;
   snprintf(path, sizeof path, "%s/form.inp", dir);
-  char *text = tu_read_file(DECK, NULL);
-  char *step = strstr(text, "*STEP, NAME=MODES");
-  ck_assert_ptr_nonnull(step);
-  *step = '\0';
+  char *text = tu_deck_model(DECK);
   size_t cap = strlen(text) + 2048;
   char *deck = malloc(cap);
   snprintf(deck, cap,
@@ -298,10 +292,7 @@ END_TEST
  * a summary without the envelope's peak, no field file */
 START_TEST(test_passage_monitors_only)
 {
-  char *text = tu_read_file(DECK, NULL);
-  char *step = strstr(text, "*STEP, NAME=MODES");
-  ck_assert_ptr_nonnull(step);
-  *step = '\0';
+  char *text = tu_deck_model(DECK);
   static const char *const body =
       "HGV40, 75.0, 0.0, LF\n*PASSAGE MONITOR\nBF_MID, ELEMENT AT, 19.5, -1.5, -2.275, BOTTOM\n"
       "W_MID, NODE AT, 20.0, 0.0, 0.0\n*END STEP\n";
@@ -389,10 +380,7 @@ START_TEST(test_poisson)
   read_csv(stream_out, 6, "events.csv", &de);
   ck_assert_int_eq(de.nrows, 1);
   ck_assert_int_eq((int)tu_csv_get(&de, 0, "lorries"), 6);
-  char *text = tu_read_file(DECK, NULL);
-  char *step = strstr(text, "*STEP, NAME=MODES");
-  ck_assert_ptr_nonnull(step);
-  *step = '\0';
+  char *text = tu_deck_model(DECK);
   size_t cap = strlen(text) + 8192;
   char *deck = malloc(cap);
   int n = snprintf(deck, cap,
@@ -459,10 +447,7 @@ static const wim_row WIM[4] = {{0.0, 1, 72.0, 2, {60, 110}, {0, 4.8}},
  * after lorry a's, on the road of seed; its step directory */
 static const char *wim_alone(int a, int b, const char *seed, const char *tag)
 {
-  char *text = tu_read_file(DECK, NULL);
-  char *step = strstr(text, "*STEP, NAME=MODES");
-  ck_assert_ptr_nonnull(step);
-  *step = '\0';
+  char *text = tu_deck_model(DECK);
   size_t cap = strlen(text) + 8192;
   char *deck = malloc(cap);
   int n = snprintf(deck, cap, "%s*ROAD, NAME=RW, CLASS=B, SEED=%s\n", text, seed);

@@ -53,6 +53,18 @@ char *tu_read_file(const char *path, long *n)
   return s;
 }
 
+const char *tu_run_deck(const char *tag, const char *deck)
+{
+  const char *dir = tu_scratch_dir(tag);
+  char *out = tu_keep(malloc(strlen(dir) + 8)), args[2400], *log = NULL;
+  sprintf(out, "%s/out", dir);
+  snprintf(args, sizeof args, "run %s -o %s", deck, out);
+  int st = tu_run_girder(args, &log);
+  ck_assert_msg(st == 0, "exit %d:\n%s", st, log);
+  free(log);
+  return out;
+}
+
 char *tu_deck_model(const char *path)
 {
   char *text = tu_read_file(path, NULL);

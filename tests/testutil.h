@@ -25,6 +25,8 @@ char *tu_read_file(const char *path, long *n);
 const char *tu_scratch_deck(const char *tag, const char *text);
 /* The model data of the deck at path: its text before the first *STEP card (malloc'd). */
 char *tu_deck_model(const char *path);
+/* `girder run deck -o <scratch of tag>/out`, which must succeed: the output directory (kept). */
+const char *tu_run_deck(const char *tag, const char *deck);
 
 /* Run "girder <args>" with stdout+stderr captured into *output (malloc'd, caller frees);
  * returns the exit status (or -1 if the process did not exit normally). */

@@ -93,6 +93,11 @@ int gdr_vbi_deck_road(const gdr_deck *deck, const char *name, double x0, double 
 /* The vehicle defined by the *VEHICLE card deck->cards[card] (errors name file:line). */
 int gdr_vbi_deck_vehicle(const gdr_deck *deck, int card, gdr_vehicle *v);
 
+/* The quantity of a sweep's data line (its first field, read by key: *q the word's index), a
+ * deck error at the line when an earlier line gave it; seen[q] then holds this line. */
+int gdr_sweep_line_key(const gdr_deck *d, const gdr_deck_card *c, const gdr_deck_line *dl,
+                       const gdr_param_spec *key, int *seen, int *q);
+
 /* A sweep's data line `QUANTITY, values ...` (the form *VBI SWEEP and *PASSAGE SWEEP share): the
  * values after the first field, each read by f, into v (1 ... max of them, else a deck error at
  * the line); *n of them. */

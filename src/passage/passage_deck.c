@@ -281,6 +281,17 @@ int gdr_passage_is_step_keyword(const char *kw)
 }
 
 
+void psg_card_path(const gdr_deck *d, const gdr_deck_card *c, const char *name, char *path,
+                   size_t len)
+{
+  const char *base = d->files[c->file], *slash = strrchr(base, '/');
+  if (name[0] == '/' || !slash) {
+    snprintf(path, len, "%s", name);
+  } else {
+    snprintf(path, len, "%.*s/%s", (int)(slash - base), base, name);
+  }
+}
+
 int psg_find_card(const gdr_deck *d, const char *kw, const char *name)
 {
   char up[GDR_NAME_LEN], cn[GDR_NAME_LEN];
@@ -320,12 +331,7 @@ static int parse_road(const gdr_deck *d, const gdr_deck_card *c, psg_road *r)
   }
   if (prof) {
     r->type = GDR_ROAD_PROFILE;
-    const char *base = d->files[c->file], *slash = strrchr(base, '/');
-    if (prof[0] == '/' || !slash) {
-      snprintf(r->path, sizeof r->path, "%s", prof);
-    } else {
-      snprintf(r->path, sizeof r->path, "%.*s/%s", (int)(slash - base), base, prof);
-    }
+    psg_card_path(d, c, prof, r->path, sizeof r->path);
     return 0;
   }
   r->type = GDR_ROAD_ISO;

@@ -218,6 +218,11 @@ int psg_excluded(const gdr_model *m, const psg_spec *sp, int e);
  * monitor given by a point, the distance from it; each line indented by `indent` blanks. */
 void psg_describe_monitors(const gdr_model *m, const psg_spec *sp, int indent, FILE *o);
 
+/* A file a card of d names (a *ROAD's PROFILE=, a *TRAFFIC's FILE=) as a path: as given when it
+ * is absolute, else relative to the directory of the card's deck file. */
+void psg_card_path(const gdr_deck *d, const gdr_deck_card *c, const char *name, char *path,
+                   size_t len);
+
 /* The card of keyword kw (upper case) whose NAME= is name (any case), -1 if none. */
 int psg_find_card(const gdr_deck *d, const char *kw, const char *name);
 

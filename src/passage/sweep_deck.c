@@ -67,15 +67,9 @@ static int sweep_line(const gdr_deck *d, const gdr_model *m, const gdr_deck_card
                       const gdr_deck_line *dl, int *seen, psg_spec *sp)
 {
   psg_sweep *sw = &sp->sweep;
-  gdr_param_value key, v[PSG_SWEEP_MAXVAL];
-  GDR_CALL(gdr_fields_check(d, c, dl, 1, -1));
-  GDR_CALL(gdr_field_read(d, c, dl, 0, &f_key, &key));
-  const int q = key.integer;
-  if (seen[q]) {
-    return gdr_deck_error(d, dl->file, dl->line, c->keyword,
-                          "a second %s line (the first: line %d)", dl->field[0], seen[q]);
-  }
-  seen[q] = dl->line;
+  gdr_param_value v[PSG_SWEEP_MAXVAL];
+  int q = 0;
+  GDR_CALL(gdr_sweep_line_key(d, c, dl, &f_key, seen, &q));
   int n = 0;
   GDR_CALL(gdr_sweep_line_values(d, c, dl, &f_values[q],
                                  q == SL_LANE ? PSG_MAXTRAFFIC : PSG_SWEEP_MAXVAL, v, &n));

@@ -56,7 +56,7 @@ const gdr_param_spec psg_traffic_params[] = {
                      "the lane every lorry drives: a *LANE (NAME=), or the centre y [m] of a "
                      "straight lane along x"},
     [PSG_TP_LORRY_MODEL] = {"LORRY MODEL", GDR_PK_WORD, 0, NOLIM, "DYNAMIC|FORCES", NULL, "DYNAMIC",
-                            "MODEL=FLM4: DYNAMIC, pitching bodies on suspended axles (the "
+                            "MODEL=FLM4 and WIM: DYNAMIC, pitching bodies on suspended axles (the "
                             "suspension of girder's HGV decks scaled to each axle's load); "
                             "FORCES, a constant force per axle"},
     [PSG_TP_ARRIVAL] = {"ARRIVAL", GDR_PK_WORD, 0, NOLIM, "ALONE|POISSON|RECORDED", NULL, "ALONE",
@@ -320,12 +320,8 @@ static int stream_wim(const gdr_deck *d, const gdr_deck_card *c, const gdr_param
     return gdr_deck_error(d, c->file, c->line, c->keyword, "MODEL=WIM needs FILE=");
   }
   char path[1024];
-  const char *base = d->files[c->file], *slash = strrchr(base, '/'), *f = tv[PSG_TP_FILE].text;
-  if (f[0] == '/' || !slash) {
-    snprintf(path, sizeof path, "%s", f);
-  } else {
-    snprintf(path, sizeof path, "%.*s/%s", (int)(slash - base), base, f);
-  }
+  const char *f = tv[PSG_TP_FILE].text;
+  psg_card_path(d, c, f, path, sizeof path);
   int rc = gdr_traffic_wim_read(path, st->seed, &st->traffic);
   if (rc < 0) {
     char msg[GDR_ERROR_LEN];

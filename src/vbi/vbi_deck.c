@@ -1467,6 +1467,21 @@ static int sweep_run_cases(const gdr_deck *d, const gdr_deck_card *c, sweep *sw,
 }
 
 /* the values after the first field of dl, each against f: 1 ... MAX_SWEEP_VALUES of them */
+int gdr_sweep_line_key(const gdr_deck *d, const gdr_deck_card *c, const gdr_deck_line *dl,
+                       const gdr_param_spec *key, int *seen, int *q)
+{
+  gdr_param_value k;
+  GDR_CALL(gdr_fields_check(d, c, dl, 1, -1));
+  GDR_CALL(gdr_field_read(d, c, dl, 0, key, &k));
+  *q = k.integer;
+  if (seen[*q]) {
+    return gdr_deck_error(d, dl->file, dl->line, c->keyword,
+                          "a second %s line (the first: line %d)", dl->field[0], seen[*q]);
+  }
+  seen[*q] = dl->line;
+  return 0;
+}
+
 int gdr_sweep_line_values(const gdr_deck *d, const gdr_deck_card *c, const gdr_deck_line *dl,
                           const gdr_param_spec *f, int max, gdr_param_value *v, int *n)
 {
@@ -1517,15 +1532,9 @@ int gdr_sweep_speeds(const gdr_deck *d, const gdr_deck_card *c, const gdr_deck_l
 static int sweep_line(const gdr_deck *d, const gdr_deck_card *c, const gdr_deck_line *dl,
                       int *seen, sweep *sw)
 {
-  gdr_param_value key, v[MAX_SWEEP_VALUES];
-  GDR_CALL(gdr_fields_check(d, c, dl, 1, -1));
-  GDR_CALL(gdr_field_read(d, c, dl, 0, &s_key, &key));
-  const int q = key.integer;
-  if (seen[q]) {
-    return gdr_deck_error(d, dl->file, dl->line, c->keyword,
-                          "a second %s line (the first: line %d)", dl->field[0], seen[q]);
-  }
-  seen[q] = dl->line;
+  gdr_param_value v[MAX_SWEEP_VALUES];
+  int q = 0;
+  GDR_CALL(gdr_sweep_line_key(d, c, dl, &s_key, seen, &q));
   int n = 0;
   GDR_CALL(gdr_sweep_line_values(d, c, dl, &s_values[q], MAX_SWEEP_VALUES, v, &n));
   double *dst[] = {[SW_MASS] = sw->mass, [SW_DAMPING] = sw->damp, [SW_HEADWAY] = sw->head};

@@ -25,18 +25,6 @@
 
 static const char *sweep_out, *cases_out;
 
-static const char *run(const char *tag, const char *deck)
-{
-  const char *dir = tu_scratch_dir(tag);
-  char *out = tu_keep(malloc(strlen(dir) + 8)), args[2400], *log = NULL;
-  sprintf(out, "%s/out", dir);
-  snprintf(args, sizeof args, "run %s -o %s", deck, out);
-  int st = tu_run_girder(args, &log);
-  ck_assert_msg(st == 0, "exit %d:\n%s", st, log);
-  free(log);
-  return out;
-}
-
 /* case k (0-based) of the sweep: speed slowest, then class, lane, realisation fastest */
 static void case_of(int k, double *speed, char *cls, const char **lane, int *seed)
 {
@@ -53,7 +41,7 @@ static void run_both(void)
   if (cases_out) {
     return;
   }
-  sweep_out = run("passage-sweep", DECK);
+  sweep_out = tu_run_deck("passage-sweep", DECK);
   char *text = tu_deck_model(DECK);
   size_t cap = strlen(text) + 16384;
   char *deck = malloc(cap);
@@ -82,7 +70,7 @@ static void run_both(void)
   const char *path = tu_scratch_deck("passage-sweep-cases-deck", deck);
   free(deck);
   free(text);
-  cases_out = run("passage-sweep-cases", path);
+  cases_out = tu_run_deck("passage-sweep-cases", path);
 }
 
 static void read_csv(const char *out, int step, const char *file, tu_csv *c)
@@ -323,7 +311,7 @@ START_TEST(test_stress_interval)
   const char *path = tu_scratch_deck("passage-sampled-deck", deck);
   free(deck);
   free(text);
-  const char *out = run("passage-sampled", path);
+  const char *out = tu_run_deck("passage-sampled", path);
   tu_csv m2, m3, pt, f2, f3;
   read_csv(out, 2, "monitors.csv", &m2);
   read_csv(out, 3, "monitors.csv", &m3);

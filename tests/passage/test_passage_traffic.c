@@ -28,18 +28,6 @@
 
 static const char *stream_out, *alone_out;
 
-static const char *run(const char *tag, const char *deck)
-{
-  const char *dir = tu_scratch_dir(tag);
-  char *out = tu_keep(malloc(strlen(dir) + 8)), args[2400], *log = NULL;
-  sprintf(out, "%s/out", dir);
-  snprintf(args, sizeof args, "run %s -o %s", deck, out);
-  int st = tu_run_girder(args, &log);
-  ck_assert_msg(st == 0, "exit %d:\n%s", st, log);
-  free(log);
-  return out;
-}
-
 static void read_csv(const char *out, int step, const char *file, tu_csv *c)
 {
   char path[1400];
@@ -60,7 +48,7 @@ static void run_both(void)
   if (alone_out) {
     return;
   }
-  stream_out = run("traffic-stream", DECK);
+  stream_out = tu_run_deck("traffic-stream", DECK);
   tu_csv lo;
   read_csv(stream_out, 2, "lorries.csv", &lo);
   ck_assert_int_eq(lo.nrows, NLORRY);
@@ -86,7 +74,7 @@ static void run_both(void)
   const char *path = tu_scratch_deck("traffic-alone-deck", deck);
   free(deck);
   free(text);
-  alone_out = run("traffic-alone", path);
+  alone_out = tu_run_deck("traffic-alone", path);
 }
 
 static void same(double a, double b, double tol, const char *what, int k)
@@ -303,7 +291,7 @@ START_TEST(test_passage_monitors_only)
            "FREQUENCY=MODES, COUPLING=SHELL, OUTPUT INTERVAL=0, ROAD=ISO_B\n%s*STEP, NAME=MON\n"
            "*PASSAGE, FREQUENCY=MODES, COUPLING=SHELL, ENVELOPE=NO, ROAD=ISO_B\n%s",
            text, body, body);
-  const char *out = run("passage-monitors", tu_scratch_deck("passage-monitors-deck", deck));
+  const char *out = tu_run_deck("passage-monitors", tu_scratch_deck("passage-monitors-deck", deck));
   free(deck);
   free(text);
   tu_csv m2, m3, d2, d3, s3;
@@ -397,7 +385,7 @@ START_TEST(test_poisson)
   snprintf(deck + n, cap - (size_t)n,
            "*PASSAGE MONITOR\nBF_MID, ELEMENT AT, 19.5, -1.5, -2.275, BOTTOM\n*FATIGUE, "
            "DETAIL=CUBIC, ELSET=BOTTOM_FLANGE, COMPONENT=SXX, SURFACES=BOTTOM\n*END STEP\n");
-  const char *out = run("traffic-event", tu_scratch_deck("traffic-event-deck", deck));
+  const char *out = tu_run_deck("traffic-event", tu_scratch_deck("traffic-event-deck", deck));
   free(deck);
   free(text);
   tu_csv daf, ex, fat;
@@ -469,7 +457,7 @@ static const char *wim_alone(int a, int b, const char *seed, const char *tag)
   }
   snprintf(deck + n, cap - (size_t)n,
            "*PASSAGE MONITOR\nBF_MID, ELEMENT AT, 19.5, -1.5, -2.275, BOTTOM\n*END STEP\n");
-  const char *out = run(tag, tu_scratch_deck(tag, deck));
+  const char *out = tu_run_deck(tag, tu_scratch_deck(tag, deck));
   free(deck);
   free(text);
   return out;

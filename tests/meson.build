@@ -8,7 +8,7 @@ gdr_tests = {
   'element' : ['shell', 'point', 'beam3d', 'shell3'],
   'solve' : ['sparse', 'factor', 'eigen'],
   'analysis' : ['static', 'modal', 'modeclass'],
-  'vbi' : ['beam', 'road', 'vbi', 'tmd'],
+  'vbi' : ['beam', 'road', 'vbi', 'tmd', 'roll'],
   'fatigue' : ['fatigue'],
   'traffic' : ['traffic'],
   'passage' : ['passage', 'passage_fatigue', 'passage_sweep', 'passage_traffic'],

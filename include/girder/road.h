@@ -42,6 +42,11 @@ typedef struct gdr_road {
   int n;                   /* sampled: number of samples [-] */
   int periodic;            /* sampled: 1 = wraps with period n dx, 0 = zero outside [-] */
   double *z;               /* sampled: elevations [m]; owned, free with gdr_road_free */
+  /* The right wheel track (of a vehicle that rolls): on z's grid, NULL = the same as the left
+   * track z. ISO realisations make it at track_width from the left one with the coherence of an
+   * isotropic surface (gdr_iso_coherence); a profile file gives it as a third column. */
+  double *z2;              /* sampled: right-track elevations [m]; owned */
+  double track_width;      /* ISO: distance between the two tracks (0: identical tracks) [m] */
 } gdr_road;
 
 /* Pseudo-random numbers: xoshiro256** seeded by splitmix64. */
@@ -61,13 +66,27 @@ double gdr_iso_sigma(double gd0, double n1, double n2);
 void gdr_road_smooth(const char *name, gdr_road *r);
 int gdr_road_sine(const char *name, double amplitude, double wavelength, gdr_road *r);
 
+/* Coherence of the elevations of two parallel tracks b apart at spatial frequency n on an
+ * isotropic surface whose profile PSD falls as n^-2 (ISO 8608's waviness w = 2): the surface
+ * model of Dodds & Robson (J. Sound Vib. 31, 1973) gives the cross-spectrum
+ * G_b(n) = G_d(n) kappa K_1(kappa), kappa = 2 pi n b (K_1 the modified Bessel function of the
+ * second kind), so gamma(n) = kappa K_1(kappa): 1 at long wavelengths, -> 0 at short [-]. */
+double gdr_iso_coherence(double n, double b);
+
 /* ISO 8608 realisation covering at least [x0, x0 + length] (periodic beyond). Spacing
  * dx <= 1 / (4 n_hi); the FFT length is a power of two with period >= max(length, 2 / n_lo).
  * GDR_ERR_ARG on gd0 <= 0, 0 < n_lo < n_hi violated or length <= 0. [out] r owns z. */
 int gdr_road_iso(const char *name, double gd0, double n_lo, double n_hi, uint64_t seed,
                  double x0, double length, gdr_road *r);
+/* The same realisation (its left track bit for bit) with a right track at track_width b >= 0
+ * (b = 0: none, both tracks the left one): Z_R(n) = gamma Z_L(n) + sqrt(1 - gamma^2) Z_B(n),
+ * Z_B of independent phases (a second generator stream of the seed), so that each track has the
+ * class's PSD and their coherence is gamma(n) = gdr_iso_coherence(n, b). */
+int gdr_road_iso_tracks(const char *name, double gd0, double n_lo, double n_hi, uint64_t seed,
+                        double x0, double length, double b, gdr_road *r);
 
-/* Profile from a CSV file "x_m,z_m" (a first line that does not start like a number is a
+/* Profile from a CSV file "x_m,z_m" or "x_m,z_left_m,z_right_m" (every point the same number
+ * of fields; the third column is the right wheel track) (a first line that does not start like a number is a
  * header; '#' lines are comments), x increasing, two decimal numbers a line (deck.h rules),
  * |z| <= GDR_ROAD_PROFILE_ZMAX; resampled linearly to the smallest spacing (>= 1 mm).
  * GDR_ERR_IO / GDR_ERR_PARSE name the file and line. */
@@ -76,8 +95,10 @@ int gdr_road_profile_csv(const char *name, const char *path, gdr_road *r);
 /* Free the samples (accepts a road without samples). */
 void gdr_road_free(gdr_road *r);
 
-/* Elevation r(x) [m] and its slope dr/dx [-] (piecewise linear between samples). */
-static inline void gdr_road_eval(const gdr_road *rd, double x, double *r, double *slope)
+/* Elevation r(x) [m] and its slope dr/dx [-] (piecewise linear between samples) on the left
+ * track (right = 0) or the right one (right = 1; the left one where the road has no other). */
+static inline void gdr_road_eval_track(const gdr_road *rd, int right, double x, double *r,
+                                       double *slope)
 {
   if (rd->type == GDR_ROAD_SMOOTH) {
     *r = 0.0;
@@ -115,9 +136,15 @@ static inline void gdr_road_eval(const gdr_road *rd, double x, double *r, double
     return;
   }
   long j = i + 1 < rd->n ? i + 1 : 0;
-  double z0 = rd->z[i], z1 = rd->z[j];
+  const double *zz = right && rd->z2 ? rd->z2 : rd->z;
+  double z0 = zz[i], z1 = zz[j];
   *r = rd->gain * (z0 + t * (z1 - z0));
   *slope = rd->gain * (z1 - z0) / rd->dx;
+}
+
+static inline void gdr_road_eval(const gdr_road *rd, double x, double *r, double *slope)
+{
+  gdr_road_eval_track(rd, 0, x, r, slope);
 }
 
 #endif

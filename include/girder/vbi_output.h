@@ -31,14 +31,17 @@ void gdr_vbi_stats(int n, double *x, double *mean, double *std, double *cov, dou
 
 /* history.csv in dir: nrows rows of t, midspan w, M, a, then per traffic line i the front axle
  * position and the naxles[i] contact forces (v: nrows x that many values, row-major); columns
- * are named after vehicle[i], with the line number when a vehicle runs on several lines. */
+ * are named after vehicle[i], with the line number when a vehicle runs on several lines;
+ * fc_<vehicle>_<axle>_n, or where rolls[i] (rolls may be NULL: none) the wheels' forces
+ * fc_<vehicle>_<axle>L_n and ..R_n. */
 int gdr_vbi_write_history(const char *dir, int ntraffic, const char (*vehicle)[GDR_NAME_LEN],
-                          const int *naxles, long nrows, const double *v);
+                          const int *naxles, const int *rolls, long nrows, const double *v);
 
 /* road.csv in dir: "x_m,elevation_<road>_m", n samples x0 + i dx of the road's
- * elevation z (positive up, as the road's own convention) under the wheels' path. */
+ * elevation z (positive up, as the road's own convention) under the wheels' path; with a right
+ * wheel track z2 (not NULL) "x_m,elevation_<road>_left_m,elevation_<road>_right_m". */
 int gdr_vbi_write_road(const char *dir, const char *road, double x0, double dx, long n,
-                       const double *z);
+                       const double *z, const double *z2);
 
 /* summary.csv in dir. */
 int gdr_vbi_write_summary(const char *dir, int nrows, const gdr_vbi_row *rows);

@@ -43,6 +43,7 @@ typedef struct contact {
   int uni;        /* unilateral (tyre) */
   int rotate;     /* constant speed: mode shapes advance by a fixed rotation per step */
   double xfix;    /* TMD position [m] */
+  int right;      /* the wheel runs on the road's right track (a vehicle that rolls) */
 } contact;
 
 /* ---------------------------------------------------------------- Newmark's rule */
@@ -468,6 +469,7 @@ static int setup_contacts(vbi_work *w)
       p->uni = p->dof >= 0;
       p->rotate = c->traffic[i].accel == 0.0 && !c->shape && !w->cont;
       p->xfix = 0.0;
+      p->right = veh->lateral[a] < 0.0;
     }
     ny += veh->ndof;
     nai += veh->ndof * veh->ndof;
@@ -699,7 +701,7 @@ static void initial_positions(vbi_work *w)
       w->vc[p] = v;
       w->ac[p] = a;
       double sl;
-      gdr_road_eval(w->road, w->xc[p], &w->rr[p], &sl);
+      gdr_road_eval_track(w->road, w->cts[p].right, w->xc[p], &w->rr[p], &sl);
       w->rdot[p] = v * sl;
     } else {
       w->xc[p] = cp->xfix;
@@ -1107,7 +1109,7 @@ static int step_kinematics(vbi_work *w, double t)
     w->vc[p] = w->tv[cp->traffic];
     w->ac[p] = w->ta[cp->traffic];
     double sl;
-    gdr_road_eval(w->road, w->xc[p], &w->rr[p], &sl);
+    gdr_road_eval_track(w->road, w->cts[p].right, w->xc[p], &w->rr[p], &sl);
     w->rdot[p] = w->vc[p] * sl;
     w->onspan[p] = !c->rigid && w->xc[p] >= 0.0 && w->xc[p] <= L;
     any_span |= w->onspan[p];

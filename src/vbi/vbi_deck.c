@@ -60,6 +60,8 @@
 #define STIFF_MIN 1           /* [N/m] softer than any spring that carries a wheel */
 #define STIFF_MAX 1e10        /* [N/m] ten times a steel wheel on a rail (about 1e9) */
 #define DAMP_MAX 1e10         /* [N s/m] above the critical damping of MASS_MAX on STIFF_MAX */
+#define TRACK_MIN 0.1         /* [m] a laboratory model vehicle's wheels */
+#define TRACK_MAX 5           /* [m] wider than any road vehicle (2.55 m body in the EU) */
 #define DIST_MAX 1e3          /* [m] axle and body positions: road trains are 54 m long */
 #define SPEED_MAX 1000        /* [km/h] faster than anything that crosses a bridge */
 #define TIME_MAX 86400        /* [s] entry times within a day of the time origin */
@@ -131,6 +133,12 @@ static const gdr_param_spec p_vehicle[] = {
      "FORCE|SPRUNG MASS|QUARTER CAR|TWO AXLE|TRACTOR SEMITRAILER", NULL, NULL,
      "the model: a constant force, a mass on its tyre, the quarter car, a pitching body on two "
      "axles, or a tractor and semitrailer hinged at the kingpin"},
+    {"TRACK", GDR_PK_REAL, 0, TRACK_MIN, TRACK_MAX, NULL, "m", NULL,
+     "TWO AXLE, TRACTOR SEMITRAILER: the vehicle rolls, on two wheels an axle this far apart "
+     "(centre to centre), each on its own wheel track of the road; the body lines then give "
+     "each body's roll inertia, and the axle lines each wheel's suspension and tyre"},
+    {"SPRING TRACK", GDR_PK_REAL, 0, TRACK_MIN, TRACK_MAX, NULL, "m", "TRACK",
+     "with TRACK: distance between the suspension springs of an axle"},
     END_SPEC};
 
 #define F_MASS(name, doc) REAL_FIELD(name, 0, MASS_MIN, MASS_MAX, "kg", doc)
@@ -166,10 +174,37 @@ static const gdr_param_spec f_trailer[] = {
     F_MASS("semitrailer mass", "sprung mass of the semitrailer"), F_INERTIA,
     F_POS("CG", "centre of gravity behind the steer axle"), END_SPEC};
 static const gdr_param_spec f_axle_two[] = {F_AXLE_AT, F_SUSPENSION, END_SPEC};
-static const gdr_param_spec f_axle_semi[] = {
-    F_AXLE_AT,
-    {"body", GDR_PK_INT, 0, 1, 2, NULL, "-", NULL, "1: on the tractor, 2: on the semitrailer"},
-    F_SUSPENSION, END_SPEC};
+#define F_BODY_ON                                                                               \
+  {"body", GDR_PK_INT, 0, 1, 2, NULL, "-", NULL, "1: on the tractor, 2: on the semitrailer"}
+static const gdr_param_spec f_axle_semi[] = {F_AXLE_AT, F_BODY_ON, F_SUSPENSION, END_SPEC};
+/* TRACK=: the bodies' roll and each wheel's suspension */
+#define F_ROLL                                                                                  \
+  REAL_FIELD("roll inertia", 0, INERTIA_MIN, INERTIA_MAX, "kg m2",                             \
+             "roll moment of inertia about the longitudinal axis through the CG"),              \
+      F_POS("CG left", "centre of gravity to the left of the centre line (default 0)")
+#define F_WHEELS                                                                                \
+  F_MASS("unsprung mass", "axle and both wheels"),                                             \
+      F_STIFF("ks", "suspension stiffness of the left wheel (per wheel)"),                    \
+      F_DAMP("cs", "suspension damping of the left wheel"),                                    \
+      F_STIFF("kt", "tyre stiffness of the left wheel"), F_DAMP("ct", "its tyre damping"),     \
+      F_STIFF("ks right", "the right wheel's (default: the left's)"),                          \
+      F_DAMP("cs right", "the right wheel's"), F_STIFF("kt right", "the right wheel's"),       \
+      F_DAMP("ct right", "the right wheel's"),                                                 \
+      REAL_FIELD("axle roll inertia", 0, 0, INERTIA_MAX, "kg m2",                              \
+                 "about its centre (default: unsprung mass x track^2 / 4, the wheels' masses "  \
+                 "at the wheels)")
+static const gdr_param_spec f_body_roll[] = {
+    F_MASS("body mass", "sprung mass"), F_INERTIA,
+    F_POS("CG", "centre of gravity behind the front axle"), F_ROLL, END_SPEC};
+static const gdr_param_spec f_tractor_roll[] = {
+    F_MASS("tractor mass", "sprung mass of the tractor"), F_INERTIA,
+    F_POS("CG", "centre of gravity behind the steer axle"),
+    F_POS("kingpin", "kingpin behind the steer axle"), F_ROLL, END_SPEC};
+static const gdr_param_spec f_trailer_roll[] = {
+    F_MASS("semitrailer mass", "sprung mass of the semitrailer"), F_INERTIA,
+    F_POS("CG", "centre of gravity behind the steer axle"), F_ROLL, END_SPEC};
+static const gdr_param_spec f_axle_two_roll[] = {F_AXLE_AT, F_WHEELS, END_SPEC};
+static const gdr_param_spec f_axle_semi_roll[] = {F_AXLE_AT, F_BODY_ON, F_WHEELS, END_SPEC};
 
 enum { RT_ISO, RT_SMOOTH, RT_SINE, RT_PROFILE };
 
@@ -191,6 +226,10 @@ static const gdr_param_spec p_road[] = {
      "whole number seeding the phases (xoshiro256** through splitmix64)"},
     REAL_FIELD("AMPLITUDE", 0, -AMP_MAX, AMP_MAX, "m", "TYPE=SINE: amplitude a"),
     REAL_FIELD("WAVELENGTH", 0, WAVE_MIN, WAVE_MAX, "m", "TYPE=SINE: wavelength"),
+    {"TRACK WIDTH", GDR_PK_REAL, 0, 0, TRACK_MAX, NULL, "m", "the TRACK of the step's first "
+     "vehicle that rolls", "ISO: distance between the road's two wheel tracks, whose coherence is "
+     "that of an isotropic surface (0: both tracks the same); vehicles that roll run on them, "
+     "planar ones on the left track"},
     {"PROFILE", GDR_PK_TEXT, 0, NOLIM, NULL, NULL, NULL,
      "a measured profile: CSV file of x_m,z_m, relative to the deck's folder"},
     END_SPEC};
@@ -342,6 +381,7 @@ typedef struct road_spec {
   unsigned long long seed;
   double amp, wl;    /* SINE [m] */
   char path[1024];   /* PROFILE, resolved */
+  double track_width; /* ISO: TRACK WIDTH [m], < 0: the step's (its first rolling vehicle's) */
   int card;          /* the *ROAD card */
 } road_spec;
 
@@ -498,9 +538,58 @@ static int at_line(const gdr_deck *d, const gdr_deck_card *c, int file, int line
 
 /* ---------------------------------------------------------------- definitions */
 
-/* TWO AXLE (one body on two axles) or TRACTOR SEMITRAILER (two bodies on 2 ... 8 axles) */
+/* The body lines of a TWO AXLE (one body) or TRACTOR SEMITRAILER (two) into bodies, the
+ * kingpin, and with roll (r not NULL) each body's roll inertia and lateral CG. */
+static int parse_bodies(const gdr_deck *d, const gdr_deck_card *c, int semi, gdr_body_spec *bodies,
+                        double *kingpin, gdr_roll_spec *r)
+{
+  for (int b = 0; b < (semi ? 2 : 1); b++) {
+    const gdr_param_spec *f = b == 1  ? (r ? f_trailer_roll : f_trailer)
+                              : semi ? (r ? f_tractor_roll : f_tractor)
+                                     : (r ? f_body_roll : f_body);
+    int nbase = b == 0 && semi ? 4 : 3;
+    double x[6] = {0};
+    GDR_CALL(line_numbers(d, c, &c->data[b], f, nbase + (r ? 1 : 0), x));
+    bodies[b] = (gdr_body_spec){x[0], x[1], x[2]};
+    if (b == 0 && semi) {
+      *kingpin = x[3];
+    }
+    if (r) {
+      r->roll_inertia[b] = x[nbase];
+      r->cg_lateral[b] = x[nbase + 1];
+    }
+  }
+  return 0;
+}
+
+/* Axle line a (al) into ax, and with roll (r not NULL) the right wheel's values (default the
+ * left's) and the axle's roll inertia (0: the default). */
+static int parse_axle(const gdr_deck *d, const gdr_deck_card *c, const gdr_deck_line *al,
+                      int semi, int a, gdr_axle_spec *ax, gdr_roll_spec *r)
+{
+  const int o = semi ? 1 : 0; /* the body field */
+  double x[12] = {0};
+  for (int k = 0; k < 12; k++) {
+    x[k] = NAN;
+  }
+  const gdr_param_spec *f = semi ? (r ? f_axle_semi_roll : f_axle_semi)
+                                 : (r ? f_axle_two_roll : f_axle_two);
+  GDR_CALL(line_numbers(d, c, al, f, 6 + o, x));
+  *ax = (gdr_axle_spec){x[0], semi ? (int)x[1] - 1 : 0, x[1 + o], x[2 + o], x[3 + o], x[4 + o],
+                        x[5 + o]};
+  if (r) {
+    for (int k = 0; k < 4; k++) {
+      r->right[a][k] = isnan(x[6 + o + k]) ? x[2 + o + k] : x[6 + o + k];
+    }
+    r->axle_roll[a] = isnan(x[10 + o]) ? 0.0 : x[10 + o];
+  }
+  return 0;
+}
+
+/* TWO AXLE (one body on two axles) or TRACTOR SEMITRAILER (two bodies on 2 ... 8 axles); with
+ * TRACK= (track > 0) rolling on two wheels an axle */
 static int parse_rigid(const gdr_deck *d, const gdr_deck_card *c, const char *name, int semi,
-                       gdr_vehicle *v)
+                       double track, double spring_track, gdr_vehicle *v)
 {
   const int nbody = semi ? 2 : 1;
   if (semi) {
@@ -511,28 +600,18 @@ static int parse_rigid(const gdr_deck *d, const gdr_deck_card *c, const char *na
     GDR_CALL(lines_check(d, c, 3, 3, "a body line and 2 axle lines"));
   }
   gdr_body_spec bodies[2];
-  double x[7] = {0}, kingpin = 0.0;
-  GDR_CALL(line_numbers(d, c, &c->data[0], semi ? f_tractor : f_body, semi ? 4 : 3, x));
-  bodies[0] = (gdr_body_spec){x[0], x[1], x[2]};
-  if (semi) {
-    kingpin = x[3];
-    GDR_CALL(line_numbers(d, c, &c->data[1], f_trailer, 3, x));
-    bodies[1] = (gdr_body_spec){x[0], x[1], x[2]};
-  }
+  double kingpin = 0.0;
+  gdr_roll_spec roll = {.track = track, .spring_track = spring_track};
+  gdr_roll_spec *r = track > 0.0 ? &roll : NULL;
+  GDR_CALL(parse_bodies(d, c, semi, bodies, &kingpin, r));
   const int na = c->ndata - nbody;
   gdr_axle_spec ax[GDR_VEH_MAXAXLE];
   for (int a = 0; a < na; a++) {
-    const gdr_deck_line *al = &c->data[nbody + a];
-    if (semi) {
-      GDR_CALL(line_numbers(d, c, al, f_axle_semi, 7, x));
-      ax[a] = (gdr_axle_spec){x[0], (int)x[1] - 1, x[2], x[3], x[4], x[5], x[6]};
-    } else {
-      GDR_CALL(line_numbers(d, c, al, f_axle_two, 6, x));
-      ax[a] = (gdr_axle_spec){x[0], 0, x[1], x[2], x[3], x[4], x[5]};
-    }
+    GDR_CALL(parse_axle(d, c, &c->data[nbody + a], semi, a, &ax[a], r));
   }
-  return at_line(d, c, c->file, c->line,
-                 gdr_vehicle_rigid_bodies(name, nbody, bodies, kingpin, na, ax, v));
+  int rc = r ? gdr_vehicle_rigid_bodies_roll(name, nbody, bodies, kingpin, na, ax, r, v)
+             : gdr_vehicle_rigid_bodies(name, nbody, bodies, kingpin, na, ax, v);
+  return at_line(d, c, c->file, c->line, rc);
 }
 
 static int parse_vehicle(const gdr_deck *d, const gdr_deck_card *c, gdr_vehicle *v)
@@ -542,9 +621,22 @@ static int parse_vehicle(const gdr_deck *d, const gdr_deck_card *c, gdr_vehicle 
   char name[GDR_NAME_LEN];
   gdr_deck_upper_copy(name, sizeof name, param(&p, "NAME")->text);
   const int type = param(&p, "TYPE")->integer;
-  if (type == VT_TWO_AXLE || type == VT_SEMITRAILER) {
-    return parse_rigid(d, c, name, type == VT_SEMITRAILER, v);
+  const double track = param_real(&p, "TRACK", 0.0);
+  if (param(&p, "SPRING TRACK")->given && !(track > 0.0)) {
+    return gdr_deck_error(d, c->file, c->line, c->keyword,
+                          "vehicle %s: SPRING TRACK= without TRACK= (a planar vehicle has no "
+                          "springs side by side)", name);
   }
+  if (type == VT_TWO_AXLE || type == VT_SEMITRAILER) {
+    return parse_rigid(d, c, name, type == VT_SEMITRAILER, track,
+                       param_real(&p, "SPRING TRACK", track), v);
+  }
+  if (track > 0.0 || param(&p, "SPRING TRACK")->given) {
+    return gdr_deck_error(d, c->file, c->line, c->keyword,
+                          "vehicle %s: TRACK= and SPRING TRACK= are for TYPE=TWO AXLE and "
+                          "TRACTOR SEMITRAILER (a vehicle with axles to roll on)", name);
+  }
+
   GDR_CALL(lines_check(d, c, 1, 1, "one data line"));
   const gdr_deck_line *dl = &c->data[0];
   double x[6] = {0};
@@ -568,7 +660,9 @@ int gdr_vbi_deck_vehicle(const gdr_deck *deck, int card, gdr_vehicle *v)
 }
 
 /* the parameters each form of *ROAD takes: one given for another form would be ignored */
-static const char *const road_iso[] = {"NAME", "TYPE", "CLASS", "GD0", "N1", "N2", "SEED", NULL};
+static const char *const road_iso[] = {"NAME", "TYPE",  "CLASS",       "GD0",
+                                       "N1",   "N2",    "SEED",        "TRACK WIDTH",
+                                       NULL};
 static const char *const road_smooth[] = {"NAME", "TYPE", NULL};
 static const char *const road_sine[] = {"NAME", "TYPE", "AMPLITUDE", "WAVELENGTH", NULL};
 static const char *const road_profile[] = {"NAME", "PROFILE", NULL};
@@ -596,6 +690,7 @@ static int road_iso_params(const gdr_deck *d, const gdr_deck_card *c, const card
 {
   r->type = GDR_ROAD_ISO;
   GDR_CALL(param_whole(d, c, p, "SEED", DEFAULT_SEED, &r->seed));
+  r->track_width = param_real(p, "TRACK WIDTH", -1.0);
   r->n1 = param_real(p, "N1", DEFAULT_N1);
   r->n2 = param_real(p, "N2", DEFAULT_N2);
   const gdr_param_value *cls = param(p, "CLASS");
@@ -930,7 +1025,10 @@ fail:
   defs_free(df);
   return rc;
 }
-static int build_road(const road_spec *s, double x0, double len, gdr_road *r)
+/* The road of spec s over [x0, x0 + len]; an ISO road with a right wheel track (TRACK WIDTH=,
+ * by default track) when track > 0, the track of the step's first vehicle that rolls (0: none
+ * rolls, one track). */
+static int build_road(const road_spec *s, double x0, double len, double track, gdr_road *r)
 {
   switch (s->type) {
   case GDR_ROAD_SMOOTH:
@@ -941,7 +1039,10 @@ static int build_road(const road_spec *s, double x0, double len, gdr_road *r)
   case GDR_ROAD_PROFILE:
     return gdr_road_profile_csv(s->name, s->path, r);
   default:
-    GDR_CALL(gdr_road_iso(s->name, s->gd0, s->n1, s->n2, s->seed, x0, len, r));
+    GDR_CALL(gdr_road_iso_tracks(s->name, s->gd0, s->n1, s->n2, s->seed, x0, len,
+                                 track > 0.0 ? (s->track_width >= 0.0 ? s->track_width : track)
+                                             : 0.0,
+                                 r));
     r->iso_class = s->cls;
     return 0;
   }
@@ -1059,7 +1160,8 @@ struct gdr_vbi_step {
   int nstations;             /* envelope stations of *VBI [-] */
   int ntraffic;              /* *VBI: traffic lines; *VBI SWEEP: 1 (the swept vehicle) [-] */
   char vehicle[GDR_VBI_MAXCONTACT][GDR_NAME_LEN]; /* vehicle name of each traffic line */
-  int naxles[GDR_VBI_MAXCONTACT];                 /* its axles [-] */
+  int naxles[GDR_VBI_MAXCONTACT];                 /* its contacts (axles or wheels) [-] */
+  int rolls[GDR_VBI_MAXCONTACT];                  /* the vehicle rolls (wheels) [-] */
   int ncol;                  /* *VBI: columns of history.csv [-] */
   long nhist;                /* *VBI: rows of history.csv [-] */
   double *hist;              /* *VBI: nhist x ncol values (owned) */
@@ -1067,6 +1169,7 @@ struct gdr_vbi_step {
   double road_x0, road_dx;   /* *VBI: first sample and spacing of road_z [m] */
   long nroad;                /* *VBI: samples of road_z [-] */
   double *road_z;            /* *VBI: the road's elevation under the wheels (owned) [m] */
+  double *road_z2;           /* *VBI: its right wheel track (owned), NULL: one track [m] */
   long nrows;                /* cases: 1 for *VBI [-] */
   gdr_vbi_row *rows;         /* nrows cases (owned) */
   int nveh;                  /* sweep: vehicles in the convoy [-] */
@@ -1206,7 +1309,9 @@ static int sample_road(const gdr_road *r, double x0, double len, gdr_vbi_step *s
   double dx = r->n > 0 ? r->dx : 0.05;
   long n = (long)floor(len / dx + 1e-9) + 1;
   s->road_z = malloc((size_t)n * sizeof *s->road_z);
-  GDR_CHECK(s->road_z, GDR_ERR_NOMEM, "VBI: no memory for the road's samples");
+  s->road_z2 = r->z2 ? malloc((size_t)n * sizeof *s->road_z2) : NULL;
+  GDR_CHECK(s->road_z && (s->road_z2 || !r->z2), GDR_ERR_NOMEM,
+            "VBI: no memory for the road's samples");
   snprintf(s->road, sizeof s->road, "%s", r->name);
   s->road_x0 = x0;
   s->road_dx = dx;
@@ -1214,6 +1319,9 @@ static int sample_road(const gdr_road *r, double x0, double len, gdr_vbi_step *s
   for (long i = 0; i < n; i++) {
     double slope;
     gdr_road_eval(r, x0 + (double)i * dx, &s->road_z[i], &slope);
+    if (s->road_z2) {
+      gdr_road_eval_track(r, 1, x0 + (double)i * dx, &s->road_z2[i], &slope);
+    }
   }
   return 0;
 }
@@ -1235,6 +1343,7 @@ static int step_vbi(const gdr_deck *d, const gdr_deck_card *c, const defs *df, g
   for (int i = 0; i < sp.ntraffic; i++) {
     snprintf(s->vehicle[i], sizeof s->vehicle[i], "%s", sp.tr[i].vehicle->name);
     s->naxles[i] = sp.tr[i].vehicle->naxles;
+    s->rolls[i] = sp.tr[i].vehicle->rolls;
     s->ncol += 1 + s->naxles[i];
   }
   s->rows = calloc(1, sizeof *s->rows);
@@ -1245,7 +1354,12 @@ static int step_vbi(const gdr_deck *d, const gdr_deck_card *c, const defs *df, g
   gdr_road road;
   gdr_road_smooth("SMOOTH", &road);
   if (sp.road >= 0) {
-    GDR_CALL(at_line(d, c, c->file, c->line, build_road(&df->road[sp.road], x0, len, &road)));
+    double track = 0.0;
+    for (int i = 0; i < sp.ntraffic && track == 0.0; i++) {
+      track = gdr_vehicle_track(sp.tr[i].vehicle);
+    }
+    GDR_CALL(at_line(d, c, c->file, c->line,
+                     build_road(&df->road[sp.road], x0, len, track, &road)));
   }
   cs.road = &road;
   int rc = sample_road(&road, x0, len, s);
@@ -1664,8 +1778,8 @@ static int sweep_prepare(sweep *sw)
   double x0 = -(sw->sc.approach + (sw->nveh - 1) * hmax + sw->veh->length + 5.0);
   double len = sw->beam->length - x0 + 100.0;
   for (int r = 0; r < sw->nreal && !sw->all_smooth; r++) {
-    GDR_CALL(gdr_road_iso("UNIT", 1.0, 0.01, 10.0, sw->seed0 + (unsigned long long)r, x0, len,
-                          &sw->unit[r]));
+    GDR_CALL(gdr_road_iso_tracks("UNIT", 1.0, 0.01, 10.0, sw->seed0 + (unsigned long long)r, x0,
+                                 len, gdr_vehicle_track(sw->veh), &sw->unit[r]));
   }
   return 0;
 }
@@ -1757,7 +1871,7 @@ int gdr_vbi_deck_road(const gdr_deck *deck, const char *name, double x0, double 
   int i = find_road(&df, name), rc = 0;
   if (i >= 0) {
     const gdr_deck_card *c = &deck->cards[df.road[i].card];
-    rc = at_line(deck, c, c->file, c->line, build_road(&df.road[i], x0, length, out));
+    rc = at_line(deck, c, c->file, c->line, build_road(&df.road[i], x0, length, 0.0, out));
   }
   defs_free(&df);
   GDR_CHECK(i >= 0, GDR_ERR_ARG, "no *ROAD named %s", name);
@@ -1857,8 +1971,9 @@ int gdr_vbi_step_write(const gdr_vbi_step *s, const char *stepdir)
     GDR_CALL(gdr_vbi_write_sweep(stepdir, (int)s->nrows, s->rows, s->nreal));
   } else {
     GDR_CALL(gdr_vbi_write_history(stepdir, s->ntraffic, (const char(*)[GDR_NAME_LEN])s->vehicle,
-                                   s->naxles, s->nhist, s->hist));
-    GDR_CALL(gdr_vbi_write_road(stepdir, s->road, s->road_x0, s->road_dx, s->nroad, s->road_z));
+                                   s->naxles, s->rolls, s->nhist, s->hist));
+    GDR_CALL(gdr_vbi_write_road(stepdir, s->road, s->road_x0, s->road_dx, s->nroad, s->road_z,
+                                s->road_z2));
   }
   GDR_CALL(gdr_vbi_write_summary(stepdir, (int)s->nrows, s->rows));
   return 0;
@@ -1881,6 +1996,7 @@ void gdr_vbi_step_destroy(gdr_vbi_step **s)
   if (s && *s) {
     free((*s)->hist);
     free((*s)->road_z);
+    free((*s)->road_z2);
     free((*s)->rows);
     free(*s);
     *s = NULL;

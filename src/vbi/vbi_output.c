@@ -68,24 +68,28 @@ static void put_result(gdr_csv *w, const gdr_vbi_result *r)
 }
 
 int gdr_vbi_write_road(const char *dir, const char *road, double x0, double dx, long n,
-                       const double *z)
+                       const double *z, const double *z2)
 {
-  char header[2 * GDR_NAME_LEN + 32], path[4096];
-  snprintf(header, sizeof header, "x_m,elevation_%s_m", road);
+  char header[4 * GDR_NAME_LEN + 64], path[4096];
+  if (z2) {
+    snprintf(header, sizeof header, "x_m,elevation_%s_left_m,elevation_%s_right_m", road, road);
+  } else {
+    snprintf(header, sizeof header, "x_m,elevation_%s_m", road);
+  }
   path_in(path, sizeof path, dir, "road.csv");
   gdr_csv *w = NULL;
   GDR_CALL(gdr_csv_open(path, header, &w));
   int rc = 0;
   for (long i = 0; i < n && rc == 0; i++) {
-    double v[2] = {x0 + (double)i * dx, z[i]};
-    gdr_csv_doubles(w, 2, v);
+    double v[3] = {x0 + (double)i * dx, z[i], z2 ? z2[i] : 0.0};
+    gdr_csv_doubles(w, z2 ? 3 : 2, v);
     rc = gdr_csv_endrow(w);
   }
   return finish_table(&w, rc);
 }
 
 int gdr_vbi_write_history(const char *dir, int ntraffic, const char (*vehicle)[GDR_NAME_LEN],
-                          const int *naxles, long nrows, const double *v)
+                          const int *naxles, const int *rolls, long nrows, const double *v)
 {
   int ncol = 4;
   for (int i = 0; i < ntraffic; i++) {
@@ -107,7 +111,11 @@ int gdr_vbi_write_history(const char *dir, int ntraffic, const char (*vehicle)[G
     }
     o += sprintf(header + o, ",x_%s_m", label);
     for (int a = 0; a < naxles[i]; a++) {
-      o += sprintf(header + o, ",fc_%s_%d_n", label, a + 1);
+      if (rolls && rolls[i]) {
+        o += sprintf(header + o, ",fc_%s_%d%c_n", label, a / 2 + 1, a % 2 ? 'R' : 'L');
+      } else {
+        o += sprintf(header + o, ",fc_%s_%d_n", label, a + 1);
+      }
     }
   }
   char path[4096];

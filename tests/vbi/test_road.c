@@ -211,9 +211,15 @@ START_TEST(test_simple_profiles)
       {"# comment\n\n0,0\n1\n", ":4: road profile: expected 'x_m,z_m'"},
       {"0,0\n1,nan\n", ":2: road profile: expected 'x_m,z_m'"},
       {"x_m,z_m\n0,0\n", "road profile needs at least two points"},
-      /* a third field, a hexadecimal number, levels instead of roughness */
-      {"0,0\n1,0.01,5\n", ":2: road profile: expected 'x_m,z_m', two decimal numbers"},
-      {"0x10,0\n1,0\n", ":1: road profile: expected 'x_m,z_m', two decimal numbers"},
+      /* a third field after points of two, a fourth field, a hexadecimal number, levels
+       * instead of roughness (on either track) */
+      {"0,0\n1,0.01,5\n", ":2: road profile: 3 fields, the points before have 2"},
+      {"0,0,0\n1,0.01\n", ":2: road profile: 2 fields, the points before have 3"},
+      {"0,0,0,0\n1,0,0\n", ":1: road profile: expected 'x_m,z_m' or 'x_m,z_left_m,z_right_m', "
+                           "two or three decimal numbers"},
+      {"0x10,0\n1,0\n", ":1: road profile: expected 'x_m,z_m' or 'x_m,z_left_m,z_right_m', "
+                        "two or three decimal numbers"},
+      {"0,0,0\n1,0,-12\n", ":2: road profile: elevation -12 m is beyond the limit of 10 m"},
       {"0,0\n1,250.5\n", ":2: road profile: elevation 250.5 m is beyond the limit of 10 m"},
   };
   for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {

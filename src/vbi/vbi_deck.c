@@ -137,8 +137,8 @@ static const gdr_param_spec p_vehicle[] = {
      "TWO AXLE, TRACTOR SEMITRAILER: the vehicle rolls, on two wheels an axle this far apart "
      "(centre to centre), each on its own wheel track of the road; the body lines then give "
      "each body's roll inertia, and the axle lines each wheel's suspension and tyre"},
-    {"SPRING TRACK", GDR_PK_REAL, 0, TRACK_MIN, TRACK_MAX, NULL, "m", "TRACK",
-     "with TRACK: distance between the suspension springs of an axle"},
+    {"SPRING TRACK", GDR_PK_REAL, 0, TRACK_MIN, TRACK_MAX, NULL, "m", NULL,
+     "with TRACK: distance between the suspension springs of an axle (default: TRACK)"},
     END_SPEC};
 
 #define F_MASS(name, doc) REAL_FIELD(name, 0, MASS_MIN, MASS_MAX, "kg", doc)
@@ -226,10 +226,10 @@ static const gdr_param_spec p_road[] = {
      "whole number seeding the phases (xoshiro256** through splitmix64)"},
     REAL_FIELD("AMPLITUDE", 0, -AMP_MAX, AMP_MAX, "m", "TYPE=SINE: amplitude a"),
     REAL_FIELD("WAVELENGTH", 0, WAVE_MIN, WAVE_MAX, "m", "TYPE=SINE: wavelength"),
-    {"TRACK WIDTH", GDR_PK_REAL, 0, 0, TRACK_MAX, NULL, "m", "the TRACK of the step's first "
-     "vehicle that rolls", "ISO: distance between the road's two wheel tracks, whose coherence is "
-     "that of an isotropic surface (0: both tracks the same); vehicles that roll run on them, "
-     "planar ones on the left track"},
+    {"TRACK WIDTH", GDR_PK_REAL, 0, 0, TRACK_MAX, NULL, "m", NULL,
+     "ISO: distance between the road's two wheel tracks, whose coherence is that of an "
+     "isotropic surface (0: both tracks the same; default: the TRACK of the step's first "
+     "vehicle that rolls); vehicles that roll run on them, planar ones on the left track"},
     {"PROFILE", GDR_PK_TEXT, 0, NOLIM, NULL, NULL, NULL,
      "a measured profile: CSV file of x_m,z_m, relative to the deck's folder"},
     END_SPEC};
@@ -330,7 +330,10 @@ static const gdr_keyword_spec keyword_specs[] = {
          MASS_MAX) " kg, pitch inertias " STR(INERTIA_MIN) " ... " STR(INERTIA_MAX)
      " kg m2, stiffnesses " STR(STIFF_MIN) " ... " STR(STIFF_MAX) " N/m, dampings 0 ... " STR(
          DAMP_MAX) " N s/m, CG and kingpin within +-" STR(DIST_MAX) " m, axle positions 0 "
-     "... " STR(DIST_MAX) " m",
+     "... " STR(DIST_MAX) " m. With TRACK= (a vehicle that rolls) each body line ends with "
+     "its roll inertia [kg m2] and optionally its CG to the left of the centre line [m], and "
+     "each axle line's ks, cs, kt, ct are its left wheel's, optionally followed by the right "
+     "wheel's ks, cs, kt, ct (default: the left's) and the axle's roll inertia [kg m2]",
      "a vehicle model: force, sprung mass, quarter car or pitching rigid bodies on axles"},
     {"ROAD", GDR_KW_MODEL, 0, p_road, NULL,
      "road profile under the wheels: smooth, sine, ISO 8608 realisation or measured "
@@ -532,7 +535,10 @@ static int at_line(const gdr_deck *d, const gdr_deck_card *c, int file, int line
   if (rc >= 0) {
     return rc;
   }
-  int e = gdr_deck_error(d, file, line, c->keyword, "%s", gdr_error_last());
+  char msg[GDR_ERROR_LEN];
+  snprintf(msg, sizeof msg, "%s", gdr_error_last());
+  gdr_error_clear(); /* the message once, where it belongs in the deck */
+  int e = gdr_deck_error(d, file, line, c->keyword, "%s", msg);
   return keeps_status(rc) ? rc : e;
 }
 

@@ -420,6 +420,103 @@ START_TEST(test_profile_two_tracks)
 }
 END_TEST
 
+/* A load off the centre line: the roll moment of gravity is carried by the wheels' difference,
+ * sum(F_L - F_R) track / 2 = sum_b m_b g e_b, and all of it by the static loads. */
+START_TEST(test_eccentric_static_loads)
+{
+  gdr_body_spec bodies[2] = {{9000, 20000, 2.9}, {18000, 250000, 8.0167}};
+  gdr_axle_spec a5[5];
+  const double off[5] = {0.0, 3.2, 4.5, 9.7, 11.0};
+  gdr_roll_spec r = {.track = 2.0, .spring_track = 1.0, .roll_inertia = {6000, 30000},
+                     .cg_lateral = {-0.05, 0.3}};
+  for (int i = 0; i < 5; i++) {
+    a5[i] = (gdr_axle_spec){off[i], i < 3 ? 0 : 1, 1200, 425e3, 9e3, 700e3, 1.4e3};
+    double q[4] = {425e3, 9e3, 700e3, 1.4e3};
+    memcpy(r.right[i], q, sizeof q);
+  }
+  gdr_vehicle v;
+  ck_assert_int_eq(gdr_vehicle_rigid_bodies_roll("ECC", 2, bodies, 3.35, 5, a5, &r, &v), 0);
+  double left = 0.0, right = 0.0;
+  for (int w = 0; w < v.naxles; w++) {
+    *(v.lateral[w] > 0.0 ? &left : &right) += v.static_load[w];
+  }
+  const double g = GDR_GRAVITY, W = (9000 + 18000 + 5 * 1200) * g;
+  const double moment = 9000 * g * -0.05 + 18000 * g * 0.3;
+  ck_assert_double_eq_tol(left + right, W, 1e-9 * W);
+  ck_assert_double_eq_tol((left - right) * 0.5 * r.track, moment, 1e-9 * W);
+  /* a centre of gravity outside the wheels cannot stand */
+  r.cg_lateral[1] = 1.0;
+  ck_assert_int_eq(gdr_vehicle_rigid_bodies_roll("ECC", 2, bodies, 3.35, 5, a5, &r, &v),
+                   GDR_ERR_ARG);
+  ck_assert_ptr_nonnull(strstr(gdr_error_last(), "outside the wheels"));
+  gdr_error_clear();
+}
+END_TEST
+
+/* history.csv of a step as a table */
+static void read_history(const char *out, int step, tu_csv *t)
+{
+  char path[1024];
+  snprintf(path, sizeof path, "%s/step-%d/history.csv", out, step);
+  ck_assert_int_gt(tu_csv_read(path, t), 10);
+}
+
+/* input/verification/vbi-roll.inp: the planar limit through the deck, the two tracks */
+START_TEST(test_deck_roll)
+{
+  const char *out = tu_run_deck("roll-deck", "input/verification/vbi-roll.inp");
+  tu_csv p, r, t;
+  read_history(out, 1, &p);
+  read_history(out, 2, &r);
+  read_history(out, 3, &t);
+  ck_assert_int_eq(p.nrows, r.nrows);
+  double wmax = 0.0, dw = 0.0, df = 0.0, lr = 0.0;
+  for (int i = 0; i < p.nrows; i++) {
+    double w = tu_csv_get(&p, i, "w_mid_m");
+    wmax = fmax(wmax, fabs(w));
+    dw = fmax(dw, fabs(w - tu_csv_get(&r, i, "w_mid_m")));
+    for (int a = 1; a <= 5; a++) {
+      char n[64], nl[64], nr[64];
+      snprintf(n, sizeof n, "fc_HGV_%d_n", a);
+      snprintf(nl, sizeof nl, "fc_HGVR_%dL_n", a);
+      snprintf(nr, sizeof nr, "fc_HGVR_%dR_n", a);
+      double F = tu_csv_get(&p, i, n), sum = tu_csv_get(&r, i, nl) + tu_csv_get(&r, i, nr);
+      df = fmax(df, fabs(F - sum) / fmax(F, 1.0));
+      if (i < t.nrows) {
+        lr = fmax(lr, fabs(tu_csv_get(&t, i, nl) - tu_csv_get(&t, i, nr)) / fmax(F, 1.0));
+      }
+    }
+  }
+  /* the histories are printed to 9 significant digits */
+  ck_assert_msg(dw <= 1e-8 * wmax, "w_mid differs by %g of %g m", dw, wmax);
+  ck_assert_msg(df <= 2e-8, "axle force vs its wheels' sum: %g", df);
+  /* on two tracks the wheels of an axle carry different loads */
+  ck_assert_msg(lr > 0.01, "left and right wheels differ by %g of the axle load only", lr);
+  tu_csv_free(&p);
+  tu_csv_free(&r);
+  tu_csv_free(&t);
+  /* road.csv: the left track of the two-track road is the one-track road's */
+  char path[1024];
+  tu_csv a, b;
+  snprintf(path, sizeof path, "%s/step-1/road.csv", out);
+  ck_assert_int_gt(tu_csv_read(path, &a), 100);
+  snprintf(path, sizeof path, "%s/step-3/road.csv", out);
+  ck_assert_int_eq(tu_csv_read(path, &b), a.nrows);
+  ck_assert_int_eq(b.ncols, 3);
+  ck_assert_str_eq(b.header[1], "elevation_TRACKS_left_m");
+  ck_assert_str_eq(b.header[2], "elevation_TRACKS_right_m");
+  double dz = 0.0, dlr = 0.0;
+  for (int i = 0; i < a.nrows; i++) {
+    dz = fmax(dz, fabs(a.v[i * 2 + 1] - b.v[i * 3 + 1]));
+    dlr = fmax(dlr, fabs(b.v[i * 3 + 1] - b.v[i * 3 + 2]));
+  }
+  ck_assert_double_eq(dz, 0.0);
+  ck_assert(dlr > 1e-3);
+  tu_csv_free(&a);
+  tu_csv_free(&b);
+}
+END_TEST
+
 int main(void)
 {
   Suite *s = suite_create("roll");
@@ -431,6 +528,8 @@ int main(void)
   tcase_add_test(tc, test_coherence_function);
   tcase_add_test(tc, test_two_tracks_ensemble);
   tcase_add_test(tc, test_profile_two_tracks);
+  tcase_add_test(tc, test_eccentric_static_loads);
+  tcase_add_test(tc, test_deck_roll);
   suite_add_tcase(s, tc);
   Suite *all[] = {s, NULL};
   return tu_run_suites(all);

@@ -11,7 +11,7 @@ gdr_tests = {
   'vbi' : ['beam', 'road', 'vbi', 'tmd', 'roll'],
   'fatigue' : ['fatigue'],
   'traffic' : ['traffic'],
-  'passage' : ['passage', 'passage_fatigue', 'passage_sweep', 'passage_traffic'],
+  'passage' : ['passage', 'passage_fatigue', 'passage_sweep', 'passage_traffic', 'passage_roll'],
   'output' : ['output'],
   'mesh' : ['section_props', 'box_girder', 'boxfreq'],
   'cli' : ['info', 'bad_decks', 'determinism', 'keywords', 'check', 'first_bridge'],

@@ -52,6 +52,9 @@ typedef struct gdr_laneload {
   int *loaded;   /* their indices [-]; owned */
   /* straight lanes along x (gdr_laneload_create): every lane's samples are the nst stations,
    * field l nst + i at station i (pos = xs); paths: nst = 0, xs = yc = NULL */
+  /* lane l's line load runs across its centre line from range[2l] to range[2l + 1] (to the left
+   * of the travel positive; -width/2 .. width/2 unless the creator was given other ranges) */
+  double *range; /* nlanes x 2 [m]; owned */
   int nst;      /* stations [-] */
   double *xs;   /* station positions, increasing [m]; owned */
   double *yc;   /* lane centres [m]; owned */
@@ -59,11 +62,13 @@ typedef struct gdr_laneload {
 
 /* Loaded elements: elset >= 0 takes that element set; elset < 0 takes every element whose
  * normal is vertical (|n_z| > 0.999) and whose centroid lies at the highest level of such
- * elements (the top surface of the deck). Lanes: nlanes centres yc [m], width [m] > 0.
+ * elements (the top surface of the deck). Lanes: nlanes centres yc [m], width [m] > 0; range
+ * (nlanes x 2, NULL: -width/2 .. width/2 for every lane) where each lane's line load runs across
+ * its centre line (lo < hi, to the left positive) [m].
  * Errors (GDR_ERR_ARG) name an element that is not flat and horizontal or has no edges across
  * the span. [out] *out owned (gdr_laneload_destroy). */
 int gdr_laneload_create(const gdr_model *model, int elset, int nlanes, const double *yc,
-                        double width, gdr_laneload **out);
+                        double width, const double *range, gdr_laneload **out);
 void gdr_laneload_destroy(gdr_laneload **ll);
 
 /* Lanes along the paths (their polylines borrowed for the call). Loaded elements: elset >= 0
@@ -77,8 +82,8 @@ void gdr_laneload_destroy(gdr_laneload **ll);
  * path whose centre line never lies on them and an element of no plan area. [out] *out owned
  * (gdr_laneload_destroy). */
 int gdr_laneload_create_paths(const gdr_model *model, int elset, int nlanes,
-                              const gdr_lanepath *paths, double width, double track,
-                              gdr_laneload **out);
+                              const gdr_lanepath *paths, double width, const double *range,
+                              double track, gdr_laneload **out);
 
 /* Field interval of a vehicle at x on lane l: x + org[l] = (1 - s) pos[f] + s pos[f + 1].
  * Returns 0, or -1 when it lies off the lane's samples (no load on the deck). */

@@ -52,6 +52,11 @@ int psg_deck_near(const psg_deckgeom *g, const double a[2], const double b[2], i
  * and its centroid c [m] */
 void psg_elem_normal(const gdr_model *m, int e, double n[3], double c[3]);
 
+/* l->range (l->nlanes set): the nlanes x 2 ranges across the lanes' centre lines, or
+ * -width/2 .. width/2 for every lane (range NULL). Errors: a range with lo >= hi. */
+struct gdr_laneload;
+int psg_laneload_ranges(struct gdr_laneload *l, const double *range);
+
 /* |n_z| of element e's normal (1 for a horizontal element) [-] */
 double psg_elem_nz(const gdr_model *m, int e);
 

@@ -255,23 +255,49 @@ static int y_paths(const gdr_model *m, const psg_spec *sp, gdr_lanepath *paths, 
   return 0;
 }
 
+/* The load ranges across the lanes the passage loads: each lane's whole width, and where a
+ * vehicle rolls then each lane's left and right halves (psg_half_lane) */
+static void lane_ranges(const psg_spec *sp, double *range)
+{
+  const double b = sp->lane_width;
+  for (int l = 0; l < sp->nlanes; l++) {
+    range[2 * l] = -0.5 * b;
+    range[2 * l + 1] = 0.5 * b;
+    if (sp->rolls) {
+      int hl = psg_half_lane(sp, l, 0), hr = psg_half_lane(sp, l, 1);
+      range[2 * hl] = 0.0;
+      range[2 * hl + 1] = 0.5 * b;
+      range[2 * hr] = -0.5 * b;
+      range[2 * hr + 1] = 0.0;
+    }
+  }
+}
+
+/* lane k of the loads: the passage lane it lies along */
+static int lane_along(const psg_spec *sp, int k)
+{
+  return k < sp->nlanes ? k : (k - sp->nlanes) / 2;
+}
+
 int psg_lane_loads(const gdr_model *m, const psg_spec *sp, double xmin, gdr_laneload **ll)
 {
-  gdr_lanepath paths[PSG_MAXTRAFFIC];
-  double yxyz[6 * PSG_MAXTRAFFIC];
+  gdr_lanepath paths[3 * PSG_MAXTRAFFIC];
+  double yxyz[6 * PSG_MAXTRAFFIC], range[6 * PSG_MAXTRAFFIC];
+  const int nl = psg_lanes_loaded(sp);
+  lane_ranges(sp, range);
   if (!sp->named_lanes) {
-    double yc[PSG_MAXTRAFFIC];
-    for (int l = 0; l < sp->nlanes; l++) {
-      yc[l] = sp->lane[l].y;
+    double yc[3 * PSG_MAXTRAFFIC];
+    for (int k = 0; k < nl; k++) {
+      yc[k] = sp->lane[lane_along(sp, k)].y;
     }
     /* the stations of a mesh with edges across x (the generated girder); another mesh takes the
      * same straight lanes as paths */
     gdr_error_chain saved;
     gdr_error_save(&saved);
-    int rc = gdr_laneload_create(m, sp->loaded_elset, sp->nlanes, yc, sp->lane_width, ll);
+    int rc = gdr_laneload_create(m, sp->loaded_elset, nl, yc, sp->lane_width, range, ll);
     if (rc == 0) {
-      for (int l = 0; l < sp->nlanes; l++) {
-        (*ll)->org[l] = xmin;
+      for (int k = 0; k < nl; k++) {
+        (*ll)->org[k] = xmin;
       }
       return 0;
     }
@@ -286,7 +312,10 @@ int psg_lane_loads(const gdr_model *m, const psg_spec *sp, double xmin, gdr_lane
       paths[l] = (gdr_lanepath){sp->lane[l].n, sp->lane[l].xyz};
     }
   }
-  GDR_CALL(gdr_laneload_create_paths(m, sp->loaded_elset, sp->nlanes, paths, sp->lane_width,
+  for (int k = sp->nlanes; k < nl; k++) {
+    paths[k] = paths[lane_along(sp, k)];
+  }
+  GDR_CALL(gdr_laneload_create_paths(m, sp->loaded_elset, nl, paths, sp->lane_width, range,
                                      psg_wheel_track(sp), ll));
   return 0;
 }

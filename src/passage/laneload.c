@@ -31,6 +31,7 @@ void gdr_laneload_destroy(gdr_laneload **ll)
   free(l->org);
   free(l->pt);
   free(l->nrm);
+  free(l->range);
   free(l);
   *ll = NULL;
 }
@@ -187,7 +188,8 @@ static int station_load(const gdr_model *m, gdr_laneload *l, const edge *ed, int
                         int st, int nz)
 {
   const double g = 0.5773502691896257645; /* 1 / sqrt(3) */
-  double ylo = l->yc[ln] - 0.5 * l->width, yhi = l->yc[ln] + 0.5 * l->width, q = 1.0 / l->width;
+  const double lo = l->range[2 * ln], hi = l->range[2 * ln + 1];
+  double ylo = l->yc[ln] + lo, yhi = l->yc[ln] + hi, q = 1.0 / (hi - lo);
   int first = nz;
   for (int j = k; j < nu && ed[j].st == st; j++) {
     double y0 = m->nodes[ed[j].n0].x[1], y1 = m->nodes[ed[j].n1].x[1];
@@ -270,8 +272,24 @@ static int station_fields(const gdr_model *m, gdr_laneload *l)
   return 0;
 }
 
+/* l->range: the given ranges or -width/2 .. width/2 for every lane */
+int psg_laneload_ranges(gdr_laneload *l, const double *range)
+{
+  l->range = malloc(sizeof(double) * 2 * (size_t)l->nlanes);
+  GDR_CHECK(l->range, GDR_ERR_NOMEM, "lane load: out of memory");
+  for (int ln = 0; ln < l->nlanes; ln++) {
+    double lo = range ? range[2 * ln] : -0.5 * l->width, hi = range ? range[2 * ln + 1] : 0.5 * l->width;
+    GDR_CHECK(hi > lo && isfinite(lo) && isfinite(hi), GDR_ERR_ARG,
+              "lane load: lane %d: the load's range across the lane must be lo < hi, got %g .. %g m",
+              ln + 1, lo, hi);
+    l->range[2 * ln] = lo;
+    l->range[2 * ln + 1] = hi;
+  }
+  return 0;
+}
+
 int gdr_laneload_create(const gdr_model *m, int elset, int nlanes, const double *yc, double width,
-                        gdr_laneload **out)
+                        const double *range, gdr_laneload **out)
 {
   *out = NULL;
   GDR_CHECK(nlanes >= 1 && width > 0.0, GDR_ERR_ARG, "lane load: need lanes and a width > 0");
@@ -284,6 +302,7 @@ int gdr_laneload_create(const gdr_model *m, int elset, int nlanes, const double 
   l->yc = malloc(sizeof(double) * (size_t)nlanes);
   GDR_CHECK_GOTO(rc, fail, l->yc, GDR_ERR_NOMEM, "lane load: out of memory");
   memcpy(l->yc, yc, sizeof(double) * (size_t)nlanes);
+  GDR_CALL_GOTO(rc, fail, psg_laneload_ranges(l, range));
   GDR_CALL_GOTO(rc, fail, select_loaded(m, elset, l));
   GDR_CHECK_GOTO(rc, fail, l->nloaded > 0, GDR_ERR_ARG, "lane load: no loaded elements");
   double tol = 0.0;

@@ -316,16 +316,17 @@ static void add_nodes(const gdr_model *m, gdr_laneload *l, entries *en, int firs
   }
 }
 
-/* The unit line load across the lane at plan point P (normal nrm, width b), element by element:
+/* The unit line load across the lane at plan point P (normal nrm) from lo to hi along the normal,
+ * element by element:
  * the part of the line inside each element that is the highest there, shared equally where the
  * line runs along an edge between two of them. list: room for psg_deck_near_cap(g). */
-static int field_load(const psg_deckgeom *g, const double P[2], const double nrm[2], double b,
-                      int *list, gdr_laneload *l, entries *en, double *total)
+static int field_load(const psg_deckgeom *g, const double P[2], const double nrm[2], double lo,
+                      double hi, int *list, gdr_laneload *l, entries *en, double *total)
 {
   static const double gx[3] = {-0.7745966692414834, 0.0, 0.7745966692414834};
   static const double gw[3] = {5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0};
-  double A[2] = {P[0] - 0.5 * b * nrm[0], P[1] - 0.5 * b * nrm[1]};
-  double B[2] = {P[0] + 0.5 * b * nrm[0], P[1] + 0.5 * b * nrm[1]};
+  double A[2] = {P[0] + lo * nrm[0], P[1] + lo * nrm[1]};
+  double B[2] = {P[0] + hi * nrm[0], P[1] + hi * nrm[1]};
   int first = en->nz, nn = psg_deck_near(g, A, B, list);
   *total = 0.0;
   for (int q = 0; q < nn; q++) {
@@ -420,7 +421,8 @@ static int lane_fields(const psg_deckgeom *g, const lane_geo *lg, int ln, double
     l->nrm[2 * f] = nrm[0];
     l->nrm[2 * f + 1] = nrm[1];
     l->ptr[f] = en->nz;
-    GDR_CALL_GOTO(rc, done, field_load(g, P, nrm, l->width, list, l, en, &l->total[f]));
+    GDR_CALL_GOTO(rc, done, field_load(g, P, nrm, l->range[2 * ln], l->range[2 * ln + 1], list, l,
+                                       en, &l->total[f]));
   }
   l->nfield = f0 + n;
   l->ptr[l->nfield] = en->nz;
@@ -430,7 +432,7 @@ done:
 }
 
 int gdr_laneload_create_paths(const gdr_model *m, int elset, int nlanes, const gdr_lanepath *paths,
-                              double width, double track, gdr_laneload **out)
+                              double width, const double *range, double track, gdr_laneload **out)
 {
   *out = NULL;
   GDR_CHECK(nlanes >= 1 && width > 0.0 && paths, GDR_ERR_ARG,
@@ -447,6 +449,7 @@ int gdr_laneload_create_paths(const gdr_model *m, int elset, int nlanes, const g
   l->foff = malloc(sizeof(int) * ((size_t)nlanes + 1));
   l->org = calloc((size_t)nlanes, sizeof(double));
   GDR_CHECK_GOTO(rc, fail, l->foff && l->org, GDR_ERR_NOMEM, "lane load: out of memory");
+  GDR_CALL_GOTO(rc, fail, psg_laneload_ranges(l, range));
   GDR_CALL_GOTO(rc, fail, select_elements(m, elset, l));
   GDR_CALL_GOTO(rc, fail, psg_deckgeom_create(m, l->loaded, l->nloaded, &g));
   list = malloc(sizeof(int) * (size_t)psg_deck_near_cap(&g));

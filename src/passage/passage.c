@@ -193,9 +193,10 @@ static int check_vbi(const psg_spec *sp, const capture *c)
       for (int k = 0; k < sp->veh[i].naxles && a < c->nc; k++, a++) {
         double F = c->f[n * c->nc + a], x = c->x[n * c->nc + a];
         GDR_CHECK(isfinite(F) && isfinite(x), GDR_ERR_NUMERIC,
-                  "*PASSAGE: the VBI's contact %s of axle %d of vehicle %s (traffic line %d) is "
+                  "*PASSAGE: the VBI's contact %s of %s %d of vehicle %s (traffic line %d) is "
                   "not finite (%g) at VBI step %ld (t = %.6g s)",
-                  isfinite(F) ? "position" : "force", k + 1, sp->veh[i].name, i + 1,
+                  isfinite(F) ? "position" : "force", sp->veh[i].rolls ? "wheel" : "axle", k + 1,
+                  sp->veh[i].name, i + 1,
                   isfinite(F) ? x : F, n, c->t[n]);
       }
     }
@@ -320,13 +321,16 @@ static int make_lanes(const gdr_model *m, const psg_spec *sp, double xmin, work 
   return 0;
 }
 
-/* The lane of every contact (the axles of the traffic lines in turn). */
+/* The loaded lane of every contact (the axles of the traffic lines in turn): its traffic line's
+ * lane, or for a wheel of a vehicle that rolls that lane's half on the wheel's side. */
 static void contact_lanes(const psg_spec *sp, int lane[GDR_VBI_MAXCONTACT])
 {
   int a = 0;
   for (int i = 0; i < sp->ntraffic; i++) {
-    for (int k = 0; k < sp->veh[i].naxles && a < GDR_VBI_MAXCONTACT; k++, a++) {
-      lane[a] = sp->lane_of[i];
+    const gdr_vehicle *v = &sp->veh[i];
+    for (int k = 0; k < v->naxles && a < GDR_VBI_MAXCONTACT; k++, a++) {
+      lane[a] = v->rolls ? psg_half_lane(sp, sp->lane_of[i], v->lateral[k] > 0.0 ? 0 : 1)
+                         : sp->lane_of[i];
     }
   }
 }
@@ -350,12 +354,12 @@ static double stencil_apply(const wheel_stencil *st, const double *u)
   return v;
 }
 
-void psg_shell_shape(void *ctx, int contact, double x, double *phi, double *dphi)
+/* the modes' downward displacement under an axle at x on loaded lane `lane` */
+static void lane_shape(const shell_basis *sb, int lane, double x, double *phi, double *dphi)
 {
-  const shell_basis *sb = ctx;
   int N = sb->N, f;
   double s;
-  if (gdr_laneload_locate_lane(sb->ll, sb->lane[contact], x, &f, &s) < 0) {
+  if (gdr_laneload_locate_lane(sb->ll, lane, x, &f, &s) < 0) {
     for (int j = 0; j < N; j++) {
       phi[j] = 0.0;
       dphi[j] = 0.0;
@@ -368,6 +372,12 @@ void psg_shell_shape(void *ctx, int contact, double x, double *phi, double *dphi
     phi[j] = (1.0 - s) * a[j] + s * b[j];
     dphi[j] = (b[j] - a[j]) / h;
   }
+}
+
+void psg_shell_shape(void *ctx, int contact, double x, double *phi, double *dphi)
+{
+  const shell_basis *sb = ctx;
+  lane_shape(sb, sb->lane[contact], x, phi, dphi);
 }
 
 /* station index of x (nearest), -1 if none within tol */
@@ -457,8 +467,11 @@ static int path_stencils(const gdr_model *m, const gdr_laneload *ll, double trac
   return 0;
 }
 
-/* The wheels under an axle at every sample of the lanes (COUPLING=SHELL). */
-static int shell_wheels(const gdr_model *m, const gdr_laneload *ll, double track, shell_basis *sb)
+/* The wheels under an axle at every sample of the lanes (COUPLING=SHELL); on the halves of the
+ * lanes (lanes nlanes ... of ll, where a vehicle rolls) the one wheel on that side: the left one
+ * (+track / 2 along the lane's left normal, the stencil's second wheel) on a left half. */
+static int shell_wheels(const gdr_model *m, const gdr_laneload *ll, double track, int nlanes,
+                        shell_basis *sb)
 {
   sb->ll = ll;
   sb->st = calloc((size_t)ll->nfield + 1, sizeof(wheel_stencil));
@@ -467,6 +480,17 @@ static int shell_wheels(const gdr_model *m, const gdr_laneload *ll, double track
     GDR_CALL(station_stencils(m, ll, track, sb->st));
   } else {
     GDR_CALL(path_stencils(m, ll, track, sb->st));
+  }
+  for (int k = nlanes; k < ll->nlanes; k++) {
+    int keep = (k - nlanes) % 2 == 0 ? 1 : 0;
+    for (int f = ll->foff[k]; f < ll->foff[k + 1]; f++) {
+      wheel_stencil *st = &sb->st[f];
+      st->nt[0] = st->nt[keep];
+      memmove(st->node[0], st->node[keep], sizeof st->node[0]);
+      memmove(st->N[0], st->N[keep], sizeof st->N[0]);
+      st->nt[1] = 0;
+      st->nw = 1;
+    }
   }
   return 0;
 }
@@ -657,7 +681,8 @@ static int vbi_on_shell(const psg_spec *sp, const gdr_modal_result *modes, doubl
     vb.omega[j] = modes->mode[j].omega;
   }
   double mid[GDR_BEAM_MAXMODES], dmid[GDR_BEAM_MAXMODES];
-  psg_shell_shape(sb, 0, 0.5 * sp->lane[sp->lane_of[0]].length, mid, dmid);
+  /* the midspan of the first traffic line's lane, under both wheels of an axle */
+  lane_shape(sb, sp->lane_of[0], 0.5 * sp->lane[sp->lane_of[0]].length, mid, dmid);
   GDR_CALL(run_vbi(sp, &vb, sb, mid, vr, &w->cap, t_vbi));
   return 0;
 }
@@ -1425,7 +1450,7 @@ int psg_setup(const gdr_model *m, int step, const psg_spec *sp, const gdr_modal_
   }
   contact_lanes(sp, w->clane);
   if (sp->coupling == PSG_COUPLE_SHELL) {
-    GDR_CALL(shell_wheels(m, w->ll, sp->track, &w->sb));
+    GDR_CALL(shell_wheels(m, w->ll, sp->track, sp->nlanes, &w->sb));
     GDR_CALL(wheel_loads(&w->sb, w->ll));
   }
   GDR_CALL(modal_loads(modes, w));

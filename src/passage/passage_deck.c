@@ -336,6 +336,7 @@ static int parse_road(const gdr_deck *d, const gdr_deck_card *c, psg_road *r)
   }
   r->type = GDR_ROAD_ISO;
   GDR_CALL(gdr_deck_param_double(d, c, "GD0", 0.0, &r->gd0));
+  GDR_CALL(gdr_deck_param_double(d, c, "TRACK WIDTH", -1.0, &r->track_width));
   if (cls) {
     r->cls = (char)toupper((unsigned char)cls[0]);
     if (r->gd0 == 0.0) {
@@ -361,7 +362,15 @@ int psg_build_road(const psg_spec *sp, double x0, double len, gdr_road *r)
   if (s->type == GDR_ROAD_PROFILE) {
     return gdr_road_profile_csv(s->name, s->path, r);
   }
-  GDR_CALL(gdr_road_iso(s->name, s->gd0, s->n1, s->n2, s->seed, x0, len, r));
+  /* the right wheel track only where a vehicle rolls: at TRACK WIDTH, by default its track */
+  double b = 0.0;
+  for (int i = 0; i < sp->ntraffic && sp->rolls && b == 0.0; i++) {
+    b = gdr_vehicle_track(&sp->veh[i]);
+  }
+  if (b > 0.0 && s->track_width >= 0.0) {
+    b = s->track_width;
+  }
+  GDR_CALL(gdr_road_iso_tracks(s->name, s->gd0, s->n1, s->n2, s->seed, x0, len, b, r));
   r->iso_class = s->cls;
   return 0;
 }
@@ -1045,8 +1054,8 @@ static int lane_error(const gdr_deck *d, const gdr_model *m, const gdr_deck_card
   for (int l = 0; l < sp->nlanes && sp->named_lanes; l++) {
     gdr_lanepath p = {sp->lane[l].n, sp->lane[l].xyz};
     gdr_laneload *one = NULL;
-    if (gdr_laneload_create_paths(m, sp->loaded_elset, 1, &p, sp->lane_width, psg_wheel_track(sp),
-                                  &one) < 0) {
+    if (gdr_laneload_create_paths(m, sp->loaded_elset, 1, &p, sp->lane_width, NULL,
+                                  psg_wheel_track(sp), &one) < 0) {
       const char *e = gdr_error_last();
       snprintf(msg, sizeof msg, "%s", strncmp(e, "lane 1: ", 8) == 0 ? e + 8 : e);
       gdr_error_clear();
@@ -1254,6 +1263,44 @@ static int check_stream(const gdr_deck *d, const psg_spec *sp)
 
 /* the step's *PASSAGE SWEEP, if it has one (its lanes join the traffic's before they are
  * checked) */
+/* Vehicles that roll (sp->rolls): they share one wheel track, and with COUPLING=SHELL the deck is
+ * sampled under their wheels (TRACK= left out or the same). */
+static int roll_setup(const gdr_deck *d, const gdr_deck_card *c, const gdr_param_value *v,
+                      psg_spec *sp)
+{
+  double t = 0.0;
+  int first = -1;
+  for (int i = 0; i < sp->ntraffic; i++) {
+    double ti = gdr_vehicle_track(&sp->veh[i]);
+    if (ti > 0.0 && first < 0) {
+      t = ti;
+      first = i;
+    } else if (ti > 0.0 && fabs(ti - t) > 1e-9 * t) {
+      return gdr_deck_error(d, c->file, c->line, c->keyword,
+                            "vehicles %s and %s roll on wheels %g and %g m apart: the deck is "
+                            "loaded under one wheel track a passage",
+                            sp->veh[first].name, sp->veh[i].name, t, ti);
+    }
+  }
+  sp->rolls = first >= 0;
+  if (!sp->rolls || sp->coupling != PSG_COUPLE_SHELL) {
+    return 0;
+  }
+  if (v[PP_TRACK].given && fabs(sp->track - t) > 1e-9 * t) {
+    return gdr_deck_error(d, c->file, c->line, c->keyword,
+                          "TRACK=%g: vehicle %s rolls on wheels %g m apart, where the deck is "
+                          "sampled (leave TRACK= out, or give the vehicle's)",
+                          sp->track, sp->veh[first].name, t);
+  }
+  sp->track = t;
+  if (!(t < sp->lane_width)) {
+    return gdr_deck_error(d, c->file, c->line, c->keyword,
+                          "vehicle %s rolls on wheels %g m apart: wider than the lane (LANE "
+                          "WIDTH=%g m)", sp->veh[first].name, t, sp->lane_width);
+  }
+  return 0;
+}
+
 static int read_sweep(const gdr_deck *d, const gdr_model *m, int step, psg_spec *sp)
 {
   for (int i = m->steps[step].ext_card + 1; i < d->ncards; i++) {
@@ -1309,6 +1356,7 @@ int psg_parse(const gdr_deck *d, const gdr_model *m, int step, psg_spec *sp)
     GDR_CALL(parse_traffic(d, m, c, sp));
   }
   GDR_CALL(read_sweep(d, m, step, sp));
+  GDR_CALL(roll_setup(d, c, v, sp));
   GDR_CALL(check_lanes(d, m, c, sp));
   char why[256];
   sp->single_span = beam_refusal(m, step, sp, why, sizeof why) == NULL;

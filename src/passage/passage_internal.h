@@ -63,6 +63,7 @@ typedef struct psg_road {
   double n1, n2;           /* band [cycle/m] */
   unsigned long long seed; /* [-] */
   double amp, wl;          /* SINE amplitude, wavelength [m] */
+  double track_width;      /* ISO: TRACK WIDTH, < 0: the track of the vehicles that roll [m] */
   char path[1024];         /* PROFILE file, resolved [-] */
 } psg_road;
 
@@ -169,6 +170,8 @@ typedef struct psg_spec {
   int single_span;                    /* one straight simply supported span: COUPLING=BEAM can
                                          run on it (passage_deck.c, beam_refusal) */
   int nlanes;                         /* distinct lanes, in the order the traffic first uses them */
+  int rolls;                          /* a vehicle that rolls may cross: its wheels load the
+                                         lanes' halves (psg_half_lane) [-] */
   psg_lane lane[PSG_MAXTRAFFIC];      /* [-] */
   int lane_of[PSG_MAXTRAFFIC];        /* lane of each traffic line [-] */
   int has_road;                       /* [-] */
@@ -189,6 +192,21 @@ static inline int psg_by_type(const psg_spec *sp)
 static inline long psg_ncase(const psg_spec *sp)
 {
   return sp->sweep.on ? sp->sweep.ncase : (sp->stream.on ? sp->stream.ncluster : 0);
+}
+
+/* The lanes whose loads the passage builds: its lanes and, where a vehicle rolls, each lane's
+ * left and right halves after them. */
+static inline int psg_lanes_loaded(const psg_spec *sp)
+{
+  return sp->rolls ? 3 * sp->nlanes : sp->nlanes;
+}
+
+/* The loaded lane of the left (side 0) or right (side 1) half of lane l: the load of a wheel of a
+ * vehicle that rolls, spread over that half of the lane's width (COUPLING=BEAM), or the point
+ * load of that wheel alone (COUPLING=SHELL). */
+static inline int psg_half_lane(const psg_spec *sp, int l, int side)
+{
+  return sp->nlanes + 2 * l + side;
 }
 
 /* The wheel track the lanes are sampled for: TRACK with COUPLING=SHELL, else 0 (one contact on

@@ -599,7 +599,7 @@ static int contact_rows(gdr_csv *w, const void *arg)
 }
 
 /* contact.csv: t_s, then per vehicle x_<v>_m, its axles' fc_<v>_<a>_n and, with
- * COUPLING=SHELL, w_<v>_<a>_m */
+ * COUPLING=SHELL, w_<v>_<a>_m (a vehicle that rolls: its wheels', <a> = 1L, 1R, 2L ...) */
 static int write_contacts(const char *dir, const out_ctx *o)
 {
   const psg_spec *sp = o->sp;
@@ -611,11 +611,16 @@ static int write_contacts(const char *dir, const out_ctx *o)
     char lab[GDR_NAME_LEN + 16];
     vehicle_label(sp, i, lab, sizeof lab);
     n += (size_t)snprintf(hdr + n, cap - n, ",x_%s_m", lab);
-    for (int a = 0; a < sp->veh[i].naxles; a++) {
-      n += (size_t)snprintf(hdr + n, cap - n, ",fc_%s_%d_n", lab, a + 1);
-    }
-    for (int a = 0; a < sp->veh[i].naxles && o->r->cw; a++) {
-      n += (size_t)snprintf(hdr + n, cap - n, ",w_%s_%d_m", lab, a + 1);
+    for (int q = 0; q < (o->r->cw ? 2 : 1); q++) {
+      for (int a = 0; a < sp->veh[i].naxles; a++) {
+        char ax[16]; /* an axle, or a wheel (left or right of an axle) of a vehicle that rolls */
+        if (sp->veh[i].rolls) {
+          snprintf(ax, sizeof ax, "%d%c", a / 2 + 1, a % 2 ? 'R' : 'L');
+        } else {
+          snprintf(ax, sizeof ax, "%d", a + 1);
+        }
+        n += (size_t)snprintf(hdr + n, cap - n, q ? ",w_%s_%s_m" : ",fc_%s_%s_n", lab, ax);
+      }
     }
   }
   int rc = psg_write_csv(dir, "contact.csv", hdr, 0, contact_rows, o);

@@ -199,8 +199,11 @@ void psg_sweep_case(const psg_spec *base, long k, psg_spec *cs, long *group, int
   }
   if (sw->nclass > 0) {
     psg_road *r = &cs->road;
+    /* the step's *ROAD's wheel tracks, or (none, or not ISO) the default */
+    double tw = cs->has_road && r->type == GDR_ROAD_ISO ? r->track_width : -1.0;
     cs->has_road = 1;
     memset(r, 0, sizeof *r);
+    r->track_width = tw;
     if (sw->cls[ic] == 'S') {
       snprintf(r->name, sizeof r->name, "SMOOTH");
       r->type = GDR_ROAD_SMOOTH;

@@ -112,6 +112,11 @@ static int stream_vehicles(const gdr_deck *d, const gdr_deck_card *c, psg_stream
     }
     gdr_vehicle *veh = &st->veh[i];
     GDR_CALL(gdr_vbi_deck_vehicle(d, vc, veh));
+    if (veh->rolls) {
+      return gdr_deck_error(d, dl->file, dl->line, c->keyword,
+                            "vehicle %s rolls (TRACK=): the lorries of a stream are planar (run "
+                            "it in a *PASSAGE or *PASSAGE SWEEP)", veh->name);
+    }
     if (veh->naxles < 2) {
       return gdr_deck_error(d, dl->file, dl->line, c->keyword,
                             "vehicle %s has %d axle: a lorry of a stream has two or more",

@@ -90,7 +90,7 @@ static int nearest_element(const gdr_model *m, double x, double y, double z)
 static gdr_static_result *static_lane(const gdr_model *m, int step, double x, double yc, double F)
 {
   gdr_laneload *ll = NULL;
-  ck_assert_int_eq(gdr_laneload_create(m, -1, 1, &yc, 3.0, &ll), 0);
+  ck_assert_int_eq(gdr_laneload_create(m, -1, 1, &yc, 3.0, NULL, &ll), 0);
   double *f = calloc(6 * (size_t)m->nnodes, sizeof(double));
   gdr_laneload_add(ll, 0, x, F, f);
   gdr_step st = m->steps[step];
@@ -124,7 +124,7 @@ START_TEST(test_laneload)
   const gdr_model *m = in->model;
   double yc[2] = {-1.5, 0.4};
   gdr_laneload *ll = NULL;
-  ck_assert_int_eq(gdr_laneload_create(m, -1, 2, yc, 3.0, &ll), 0);
+  ck_assert_int_eq(gdr_laneload_create(m, -1, 2, yc, 3.0, NULL, &ll), 0);
   ck_assert_int_eq(ll->nst, 41);
   ck_assert_int_eq(ll->nloaded, 40 * (2 * 3 + 2 * 3)); /* 2 top bays + 2 cantilevers, 3 each */
   double *f = calloc(6 * (size_t)m->nnodes, sizeof(double));
@@ -153,7 +153,7 @@ START_TEST(test_laneload)
   /* a lane hanging over the slab edge puts only its share on the deck */
   double edge = 5.5;
   gdr_laneload *l2 = NULL;
-  ck_assert_int_eq(gdr_laneload_create(m, -1, 1, &edge, 3.0, &l2), 0);
+  ck_assert_int_eq(gdr_laneload_create(m, -1, 1, &edge, 3.0, NULL, &l2), 0);
   ck_assert_double_eq_tol(l2->total[10], 0.5 / 3.0 + 0.5, 1e-12);
   gdr_laneload_destroy(&l2);
   free(f);
@@ -1549,7 +1549,7 @@ START_TEST(test_curved_deck)
   }
   gdr_lanepath lp = {201, xyz};
   gdr_laneload *ll = NULL;
-  ck_assert_int_eq(gdr_laneload_create_paths(in->model, -1, 1, &lp, 3.0, 2.0, &ll), 0);
+  ck_assert_int_eq(gdr_laneload_create_paths(in->model, -1, 1, &lp, 3.0, NULL, 2.0, &ll), 0);
   double len = ll->pos[ll->nfield - 1];
   printf("curved deck (R = 60 m): backward vs forward mirror %.2g / %.2g of the peaks; slow "
          "crossing DAFs within %.2g of 1; lane length on the deck %.6f m vs arc %.6f m\n",
@@ -1604,7 +1604,7 @@ START_TEST(test_skewed_deck)
   double xyz[6] = {-10, -2, 0, 50, -2, 0};
   gdr_lanepath lp = {2, xyz};
   gdr_laneload *ll = NULL;
-  ck_assert_int_eq(gdr_laneload_create_paths(in->model, -1, 1, &lp, 3.0, 2.0, &ll), 0);
+  ck_assert_int_eq(gdr_laneload_create_paths(in->model, -1, 1, &lp, 3.0, NULL, 2.0, &ll), 0);
   double len = ll->pos[ll->nfield - 1], tmin = 1.0, tin = 0.0;
   for (int f = 0; f < ll->nfield; f++) {
     double p = ll->pos[f];

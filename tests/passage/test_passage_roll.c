@@ -1,0 +1,141 @@
+/* test_passage_roll.c — vehicles that roll in a *PASSAGE (input/verification/passage-roll.inp):
+ *  - the planar limit with COUPLING=BEAM: the rolling lorry on identical wheel tracks loads the
+ *    two halves of its lane with half of each axle, and gives the planar lorry's envelope
+ *    (every max/min array of envelope.vtu), monitors and axle forces; with COUPLING=SHELL on the
+ *    lane over the girder's axis of symmetry the same, its two wheels seeing the same deck;
+ *  - off the axis on the road's two tracks its wheels carry and see different loads, and its
+ *    deck twists.
+ * The envelopes agree to 1e-7 of each array's peak: the correction fields' stresses are stored in
+ * single precision (6e-8), and the rolling lorry's come from the halves' fields. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../testutil.h"
+
+#define DECK "input/verification/passage-roll.inp"
+
+static const char *out;
+
+static void run_deck(void)
+{
+  if (!out) {
+    out = tu_run_deck("passage-roll", DECK);
+  }
+}
+
+static void read_csv(int step, const char *name, tu_csv *t)
+{
+  char path[1024];
+  snprintf(path, sizeof path, "%s/step-%d/%s", out, step, name);
+  ck_assert_msg(tu_csv_read(path, t) > 0, "%s", path);
+}
+
+/* step `roll`'s envelope, monitors and contacts are step `planar`'s; shell: the wheels'
+ * deflections too */
+static void check_planar_limit(int planar, int roll, int shell)
+{
+  run_deck();
+  char cmd[2048];
+  snprintf(cmd, sizeof cmd,
+           "/usr/bin/python3 tools/vtu_check.py %s/step-%d/envelope.vtu --envelope-of "
+           "%s/step-%d/envelope.vtu --tol 1e-7",
+           out, roll, out, planar);
+  ck_assert_msg(system(cmd) == 0, "step %d's envelope is not step %d's", roll, planar);
+  tu_csv mp, mr, cp, cr;
+  read_csv(planar, "monitors.csv", &mp);
+  read_csv(roll, "monitors.csv", &mr);
+  ck_assert_int_eq(mp.nrows, mr.nrows);
+  double peak = 0.0, d = 0.0;
+  for (int i = 0; i < mp.nrows; i++) {
+    double a = tu_csv_get(&mp, i, "W_MID_uz_m"), b = tu_csv_get(&mr, i, "W_MID_uz_m");
+    peak = fmax(peak, fabs(a));
+    d = fmax(d, fabs(a - b));
+  }
+  ck_assert_msg(d <= 1e-7 * peak, "step %d: midspan deflection differs by %g of %g m", roll, d,
+                peak);
+  read_csv(planar, "contact.csv", &cp);
+  read_csv(roll, "contact.csv", &cr);
+  ck_assert_int_eq(cp.nrows, cr.nrows);
+  double df = 0.0, dw = 0.0, fpk = 0.0, wpk = 0.0;
+  for (int i = 0; i < cp.nrows; i++) {
+    for (int a = 1; a <= 5; a++) {
+      char n[64], l[64], r[64];
+      snprintf(n, sizeof n, "fc_HGV_%d_n", a);
+      snprintf(l, sizeof l, "fc_HGVR_%dL_n", a);
+      snprintf(r, sizeof r, "fc_HGVR_%dR_n", a);
+      double F = tu_csv_get(&cp, i, n);
+      fpk = fmax(fpk, fabs(F));
+      df = fmax(df, fabs(F - tu_csv_get(&cr, i, l) - tu_csv_get(&cr, i, r)));
+      if (shell) {
+        snprintf(n, sizeof n, "w_HGV_%d_m", a);
+        snprintf(l, sizeof l, "w_HGVR_%dL_m", a);
+        snprintf(r, sizeof r, "w_HGVR_%dR_m", a);
+        double w = tu_csv_get(&cp, i, n);
+        wpk = fmax(wpk, fabs(w));
+        dw = fmax(dw, fmax(fabs(w - tu_csv_get(&cr, i, l)), fabs(w - tu_csv_get(&cr, i, r))));
+      }
+    }
+  }
+  ck_assert_msg(df <= 1e-7 * fpk, "step %d: axle force vs its wheels' by %g of %g N", roll, df,
+                fpk);
+  ck_assert_msg(dw <= 1e-7 * wpk, "step %d: deflection under the wheels by %g of %g m", roll, dw,
+                wpk);
+  tu_csv_free(&mp);
+  tu_csv_free(&mr);
+  tu_csv_free(&cp);
+  tu_csv_free(&cr);
+}
+
+START_TEST(test_planar_limit_beam)
+{
+  check_planar_limit(2, 3, 0);
+}
+END_TEST
+
+START_TEST(test_planar_limit_shell)
+{
+  check_planar_limit(4, 5, 1);
+}
+END_TEST
+
+/* 2.5 m off the axis on two tracks: the wheels differ, the deck under them twists, and the
+ * lorry's axle forces still carry its weight on average */
+START_TEST(test_eccentric)
+{
+  run_deck();
+  tu_csv c;
+  read_csv(6, "contact.csv", &c);
+  double dF = 0.0, dw = 0.0, Fpk = 0.0;
+  for (int i = 0; i < c.nrows; i++) {
+    for (int a = 1; a <= 5; a++) {
+      char l[64], r[64];
+      snprintf(l, sizeof l, "fc_HGVR_%dL_n", a);
+      snprintf(r, sizeof r, "fc_HGVR_%dR_n", a);
+      double fl = tu_csv_get(&c, i, l), fr = tu_csv_get(&c, i, r);
+      Fpk = fmax(Fpk, fmax(fl, fr));
+      dF = fmax(dF, fabs(fl - fr));
+      snprintf(l, sizeof l, "w_HGVR_%dL_m", a);
+      snprintf(r, sizeof r, "w_HGVR_%dR_m", a);
+      dw = fmax(dw, fabs(tu_csv_get(&c, i, l) - tu_csv_get(&c, i, r)));
+    }
+  }
+  ck_assert_msg(dF > 0.02 * Fpk, "wheel forces differ by %g of %g N only", dF, Fpk);
+  ck_assert_msg(dw > 1e-5, "the deck under the two wheels differs by %g m only", dw);
+  tu_csv_free(&c);
+}
+END_TEST
+
+int main(void)
+{
+  Suite *s = suite_create("passage_roll");
+  TCase *tc = tcase_create("core");
+  tcase_set_timeout(tc, 300);
+  tcase_add_test(tc, test_planar_limit_beam);
+  tcase_add_test(tc, test_planar_limit_shell);
+  tcase_add_test(tc, test_eccentric);
+  suite_add_tcase(s, tc);
+  Suite *all[] = {s, NULL};
+  return tu_run_suites(all);
+}

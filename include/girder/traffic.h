@@ -140,9 +140,22 @@ void gdr_lorry_from_type(const gdr_lorry_type *t, int index, gdr_lorry *l);
 /* ---- lorries as girder vehicles --------------------------------------------------------- */
 
 enum gdr_lorry_model {
-  GDR_LORRY_FORCES = 0, /* one constant force (GDR_VEH_FORCE) per axle: moving loads */
-  GDR_LORRY_DYNAMIC = 1 /* pitching rigid bodies on suspended axles (gdr_vehicle_rigid_bodies) */
+  GDR_LORRY_FORCES = 0,  /* one constant force (GDR_VEH_FORCE) per axle: moving loads */
+  GDR_LORRY_DYNAMIC = 1, /* pitching rigid bodies on suspended axles (gdr_vehicle_rigid_bodies) */
+  GDR_LORRY_ROLL = 2     /* the same bodies rolling on two wheels an axle
+                            (gdr_vehicle_rigid_bodies_roll) */
 };
+
+/* The roll of GDR_LORRY_ROLL: wheels GDR_LORRY_TRACK apart (EN 1991-2 Table 4.8 puts the wheel
+ * centres of all its wheel types 2.0 m apart), springs GDR_LORRY_SPRING_TRACK apart, each wheel
+ * half of its axle's suspension and tyre, each body's roll inertia that of a uniform block as
+ * wide as a lorry may be (2.55 m, the EU limit) and GDR_LORRY_BODY_HEIGHT high about its centre,
+ * m (b^2 + h^2) / 12. The spring track and the height are modelling choices, not figures of a
+ * standard. */
+#define GDR_LORRY_TRACK 2.0        /* [m] */
+#define GDR_LORRY_SPRING_TRACK 1.0 /* [m] */
+#define GDR_LORRY_BODY_WIDTH 2.55  /* [m] */
+#define GDR_LORRY_BODY_HEIGHT 2.0  /* [m] */
 
 /* Suspension of the dynamic model, given for a reference axle and scaled to each axle in
  * proportion to its static load (unsprung mass, suspension and tyre stiffness and damping

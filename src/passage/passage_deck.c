@@ -1264,39 +1264,46 @@ static int check_stream(const gdr_deck *d, const psg_spec *sp)
 /* the step's *PASSAGE SWEEP, if it has one (its lanes join the traffic's before they are
  * checked) */
 /* Vehicles that roll (sp->rolls): they share one wheel track, and with COUPLING=SHELL the deck is
- * sampled under their wheels (TRACK= left out or the same). */
+ * sampled under their wheels (TRACK= left out or the same). The vehicles: the traffic lines', a
+ * MODEL=VEHICLES stream's types, or a FLM4 or WIM stream's lorries with LORRY MODEL=ROLL. */
 static int roll_setup(const gdr_deck *d, const gdr_deck_card *c, const gdr_param_value *v,
                       psg_spec *sp)
 {
+  const psg_stream *st = &sp->stream;
+  const gdr_vehicle *veh = st->on ? st->veh : sp->veh;
+  const int nveh = st->on ? (st->model == PSG_STREAM_VEHICLES ? st->ntypes : 0) : sp->ntraffic;
   double t = 0.0;
-  int first = -1;
-  for (int i = 0; i < sp->ntraffic; i++) {
-    double ti = gdr_vehicle_track(&sp->veh[i]);
-    if (ti > 0.0 && first < 0) {
+  const char *who = "LORRY MODEL=ROLL";
+  if (st->on && st->model != PSG_STREAM_VEHICLES && st->lorry_model == GDR_LORRY_ROLL) {
+    t = GDR_LORRY_TRACK;
+  }
+  for (int i = 0; i < nveh; i++) {
+    double ti = gdr_vehicle_track(&veh[i]);
+    if (ti > 0.0 && t == 0.0) {
       t = ti;
-      first = i;
+      who = veh[i].name;
     } else if (ti > 0.0 && fabs(ti - t) > 1e-9 * t) {
       return gdr_deck_error(d, c->file, c->line, c->keyword,
                             "vehicles %s and %s roll on wheels %g and %g m apart: the deck is "
                             "loaded under one wheel track a passage",
-                            sp->veh[first].name, sp->veh[i].name, t, ti);
+                            who, veh[i].name, t, ti);
     }
   }
-  sp->rolls = first >= 0;
+  sp->rolls = t > 0.0;
   if (!sp->rolls || sp->coupling != PSG_COUPLE_SHELL) {
     return 0;
   }
   if (v[PP_TRACK].given && fabs(sp->track - t) > 1e-9 * t) {
     return gdr_deck_error(d, c->file, c->line, c->keyword,
-                          "TRACK=%g: vehicle %s rolls on wheels %g m apart, where the deck is "
-                          "sampled (leave TRACK= out, or give the vehicle's)",
-                          sp->track, sp->veh[first].name, t);
+                          "TRACK=%g: %s rolls on wheels %g m apart, where the deck is sampled "
+                          "(leave TRACK= out, or give the vehicle's)",
+                          sp->track, who, t);
   }
   sp->track = t;
   if (!(t < sp->lane_width)) {
     return gdr_deck_error(d, c->file, c->line, c->keyword,
-                          "vehicle %s rolls on wheels %g m apart: wider than the lane (LANE "
-                          "WIDTH=%g m)", sp->veh[first].name, t, sp->lane_width);
+                          "%s rolls on wheels %g m apart: as wide as the lane or wider (LANE "
+                          "WIDTH=%g m)", who, t, sp->lane_width);
   }
   return 0;
 }

@@ -55,10 +55,12 @@ const gdr_param_spec psg_traffic_params[] = {
     [PSG_TP_LANE] = {"LANE", GDR_PK_NAME, 0, NOLIM, NULL, NULL, "0",
                      "the lane every lorry drives: a *LANE (NAME=), or the centre y [m] of a "
                      "straight lane along x"},
-    [PSG_TP_LORRY_MODEL] = {"LORRY MODEL", GDR_PK_WORD, 0, NOLIM, "DYNAMIC|FORCES", NULL, "DYNAMIC",
+    [PSG_TP_LORRY_MODEL] = {"LORRY MODEL", GDR_PK_WORD, 0, NOLIM, "DYNAMIC|FORCES|ROLL", NULL,
+                            "DYNAMIC",
                             "MODEL=FLM4 and WIM: DYNAMIC, pitching bodies on suspended axles (the "
                             "suspension of girder's HGV decks scaled to each axle's load); "
-                            "FORCES, a constant force per axle"},
+                            "FORCES, a constant force per axle; ROLL, the DYNAMIC bodies "
+                            "rolling on two wheels an axle 2.0 m apart, each on its wheel track"},
     [PSG_TP_ARRIVAL] = {"ARRIVAL", GDR_PK_WORD, 0, NOLIM, "ALONE|POISSON|RECORDED", NULL, "ALONE",
                         "ALONE: every lorry crosses alone (EN 1991-2 §4.6.5(1)); POISSON: "
                         "exponential headways at FLOW, lorries on the bridge together cross "
@@ -112,11 +114,6 @@ static int stream_vehicles(const gdr_deck *d, const gdr_deck_card *c, psg_stream
     }
     gdr_vehicle *veh = &st->veh[i];
     GDR_CALL(gdr_vbi_deck_vehicle(d, vc, veh));
-    if (veh->rolls) {
-      return gdr_deck_error(d, dl->file, dl->line, c->keyword,
-                            "vehicle %s rolls (TRACK=): the lorries of a stream are planar (run "
-                            "it in a *PASSAGE or *PASSAGE SWEEP)", veh->name);
-    }
     if (veh->naxles < 2) {
       return gdr_deck_error(d, dl->file, dl->line, c->keyword,
                             "vehicle %s has %d axle: a lorry of a stream has two or more",
@@ -125,12 +122,14 @@ static int stream_vehicles(const gdr_deck *d, const gdr_deck_card *c, psg_stream
     gdr_lorry_type *t = &st->type[i];
     memset(t, 0, sizeof *t);
     memcpy(t->name, veh->name, sizeof t->name);
-    t->naxles = veh->naxles;
+    /* the lorry type's axles: a vehicle that rolls has two wheels an axle */
+    const int w = veh->rolls ? 2 : 1;
+    t->naxles = veh->naxles / w;
     t->layout = GDR_LORRY_RIGID;
-    t->nfront = veh->naxles;
-    for (int a = 0; a < veh->naxles; a++) {
-      t->offset[a] = veh->axle_offset[a];
-      t->load[a] = veh->static_load[a];
+    t->nfront = t->naxles;
+    for (int a = 0; a < t->naxles; a++) {
+      t->offset[a] = veh->axle_offset[w * a];
+      t->load[a] = veh->static_load[w * a] + (w == 2 ? veh->static_load[w * a + 1] : 0.0);
     }
     st->share[i] = v[1].real;
   }
@@ -376,9 +375,8 @@ int psg_stream_read(const gdr_deck *d, const gdr_model *m, const gdr_deck_card *
   st->arrival = tv[PSG_TP_ARRIVAL].given && tv[PSG_TP_ARRIVAL].integer == 1 ? GDR_ARRIVAL_POISSON
                                                                            : GDR_ARRIVAL_ALONE;
   st->min_headway = tv[PSG_TP_MIN_HEADWAY].given ? tv[PSG_TP_MIN_HEADWAY].real : 0.0;
-  st->lorry_model = tv[PSG_TP_LORRY_MODEL].given && tv[PSG_TP_LORRY_MODEL].integer == 1
-                        ? GDR_LORRY_FORCES
-                        : GDR_LORRY_DYNAMIC;
+  static const int lorry_models[] = {GDR_LORRY_DYNAMIC, GDR_LORRY_FORCES, GDR_LORRY_ROLL};
+  st->lorry_model = lorry_models[tv[PSG_TP_LORRY_MODEL].given ? tv[PSG_TP_LORRY_MODEL].integer : 0];
   const int flm4 = st->model == PSG_STREAM_FLM4, wim = st->model == PSG_STREAM_WIM;
   const int arr = tv[PSG_TP_ARRIVAL].given ? tv[PSG_TP_ARRIVAL].integer : 0;
   if (arr == 2 ? !wim : (wim && arr == 1)) {

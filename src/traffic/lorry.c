@@ -60,9 +60,36 @@ static double sprung(const gdr_lorry_suspension *s, double w)
   return w * (1.0 - s->m_u * GDR_GRAVITY / s->w_ref);
 }
 
+/* The bodies on their axles as a planar vehicle or (roll) one rolling on two wheels an axle,
+ * each wheel half of its axle (GDR_LORRY_ROLL's constants) */
+static int bodies_vehicle(const char *name, int nb, const gdr_body_spec *b, double kingpin, int na,
+                          const gdr_axle_spec *ax, int roll, gdr_vehicle *v)
+{
+  if (!roll) {
+    return gdr_vehicle_rigid_bodies(name, nb, b, kingpin, na, ax, v);
+  }
+  gdr_roll_spec r = {.track = GDR_LORRY_TRACK, .spring_track = GDR_LORRY_SPRING_TRACK};
+  const double wh = GDR_LORRY_BODY_WIDTH * GDR_LORRY_BODY_WIDTH +
+                    GDR_LORRY_BODY_HEIGHT * GDR_LORRY_BODY_HEIGHT;
+  for (int k = 0; k < nb; k++) {
+    r.roll_inertia[k] = b[k].mass * wh / 12.0;
+  }
+  gdr_axle_spec half[GDR_VEH_MAXAXLE];
+  for (int a = 0; a < na; a++) {
+    half[a] = ax[a];
+    half[a].ks *= 0.5;
+    half[a].cs *= 0.5;
+    half[a].kt *= 0.5;
+    half[a].ct *= 0.5;
+    const double q[4] = {half[a].ks, half[a].cs, half[a].kt, half[a].ct};
+    memcpy(r.right[a], q, sizeof q);
+  }
+  return gdr_vehicle_rigid_bodies_roll(name, nb, b, kingpin, na, half, &r, v);
+}
+
 /* One body on axles [a0, a1) of the lorry, offsets relative to axle a0. */
 static int rigid_unit(const gdr_lorry *l, int a0, int a1, const gdr_lorry_suspension *s,
-                      const char *name, gdr_vehicle *v)
+                      int roll, const char *name, gdr_vehicle *v)
 {
   GDR_CHECK(a1 - a0 >= 2, GDR_ERR_ARG,
             "lorry %s: a body on %d axle cannot stand (a rigid body needs 2 or more)", l->name,
@@ -77,7 +104,7 @@ static int rigid_unit(const gdr_lorry *l, int a0, int a1, const gdr_lorry_suspen
   }
   double m = sum / GDR_GRAVITY, len = l->offset[a1 - 1] - x0 + 2.0 * s->overhang;
   gdr_body_spec body = {m, m * len * len / 12.0, mom / sum};
-  GDR_CALL(gdr_vehicle_rigid_bodies(name, 1, &body, 0.0, a1 - a0, ax, v));
+  GDR_CALL(bodies_vehicle(name, 1, &body, 0.0, a1 - a0, ax, roll, v));
   return 0;
 }
 
@@ -86,7 +113,8 @@ static int rigid_unit(const gdr_lorry *l, int a0, int a1, const gdr_lorry_suspen
  * tractor_cg of the way to the kingpin fixes the kingpin load P from the tractor's moment
  * balance, P = S_T (x_T - c1) / (x_k - c1), S_T and x_T the tractor's sprung load and its
  * centroid. */
-static int articulated_unit(const gdr_lorry *l, const gdr_lorry_suspension *s, gdr_vehicle *v)
+static int articulated_unit(const gdr_lorry *l, const gdr_lorry_suspension *s, int roll,
+                            gdr_vehicle *v)
 {
   int nf = l->nfront, n = l->naxles;
   GDR_CHECK(nf >= 2 && n - nf >= 1, GDR_ERR_ARG,
@@ -119,30 +147,31 @@ static int articulated_unit(const gdr_lorry *l, const gdr_lorry_suspension *s, g
   double l2 = l->offset[n - 1] - xk + 2.0 * s->overhang;
   gdr_body_spec b[2] = {{m1, m1 * l1 * l1 / 12.0, c1},
                         {m2, m2 * l2 * l2 / 12.0, (pk * xk + mr) / (pk + sr)}};
-  GDR_CALL(gdr_vehicle_rigid_bodies(l->name, 2, b, xk, n, ax, v));
+  GDR_CALL(bodies_vehicle(l->name, 2, b, xk, n, ax, roll, v));
   return 0;
 }
 
-static int dynamic_units(const gdr_lorry *l, const gdr_lorry_suspension *s, gdr_lorry_units *u)
+static int dynamic_units(const gdr_lorry *l, const gdr_lorry_suspension *s, int roll,
+                         gdr_lorry_units *u)
 {
   GDR_CALL(check_suspension(s));
   u->offset[0] = 0.0;
   if (l->layout == GDR_LORRY_ARTICULATED) {
     u->n = 1;
-    return articulated_unit(l, s, &u->v[0]);
+    return articulated_unit(l, s, roll, &u->v[0]);
   }
   if (l->layout == GDR_LORRY_DRAWBAR) {
     char name[GDR_NAME_LEN];
     snprintf(name, sizeof name, "%.60s TRAILER", l->name);
     u->n = 2;
     u->offset[1] = l->offset[l->nfront];
-    GDR_CALL(rigid_unit(l, 0, l->nfront, s, l->name, &u->v[0]));
-    return rigid_unit(l, l->nfront, l->naxles, s, name, &u->v[1]);
+    GDR_CALL(rigid_unit(l, 0, l->nfront, s, roll, l->name, &u->v[0]));
+    return rigid_unit(l, l->nfront, l->naxles, s, roll, name, &u->v[1]);
   }
   GDR_CHECK(l->layout == GDR_LORRY_RIGID, GDR_ERR_ARG, "lorry %s: layout %d is unknown",
             l->name, l->layout);
   u->n = 1;
-  return rigid_unit(l, 0, l->naxles, s, l->name, &u->v[0]);
+  return rigid_unit(l, 0, l->naxles, s, roll, l->name, &u->v[0]);
 }
 
 int gdr_lorry_vehicles(const gdr_lorry *l, int model, const gdr_lorry_suspension *s,
@@ -161,10 +190,10 @@ int gdr_lorry_vehicles(const gdr_lorry *l, int model, const gdr_lorry_suspension
     u->n = l->naxles;
     return 0;
   }
-  GDR_CHECK(model == GDR_LORRY_DYNAMIC, GDR_ERR_ARG,
-            "lorry %s: model %d is neither FORCES (0) nor DYNAMIC (1)", l->name, model);
+  GDR_CHECK(model == GDR_LORRY_DYNAMIC || model == GDR_LORRY_ROLL, GDR_ERR_ARG,
+            "lorry %s: model %d is none of FORCES (0), DYNAMIC (1), ROLL (2)", l->name, model);
   gdr_lorry_suspension def = gdr_lorry_suspension_default();
-  int rc = dynamic_units(l, s ? s : &def, u);
+  int rc = dynamic_units(l, s ? s : &def, model == GDR_LORRY_ROLL, u);
   if (rc < 0) {
     u->n = 0;
     return gdr_error_frame(rc, __func__, __FILE__, __LINE__);

@@ -4,7 +4,9 @@
  *    (every max/min array of envelope.vtu), monitors and axle forces; with COUPLING=SHELL on the
  *    lane over the girder's axis of symmetry the same, its two wheels seeing the same deck;
  *  - off the axis on the road's two tracks its wheels carry and see different loads, and its
- *    deck twists.
+ *    deck twists;
+ *  - a lorry stream of Fatigue Load Model 4 with LORRY MODEL=ROLL on identical tracks: the same
+ *    lorries and the damage of every element surface of the DYNAMIC (planar) stream.
  * The envelopes agree to 1e-7 of each array's peak: the correction fields' stresses are stored in
  * single precision (6e-8), and the rolling lorry's come from the halves' fields. */
 #include <math.h>
@@ -127,6 +129,52 @@ START_TEST(test_eccentric)
 }
 END_TEST
 
+/* the same lorries, and the same damage at every element surface and monitor */
+START_TEST(test_stream_planar_limit)
+{
+  run_deck();
+  char a[1024], b[1024];
+  snprintf(a, sizeof a, "%s/step-8/lorries.csv", out);
+  snprintf(b, sizeof b, "%s/step-9/lorries.csv", out);
+  /* lorry, type, speed, road, road seed, lane: the draw does not depend on the lorry model */
+  tu_csv la, lb;
+  ck_assert_int_eq(tu_csv_read(a, &la), 4);
+  ck_assert_int_eq(tu_csv_read(b, &lb), 4);
+  for (int i = 0; i < 4; i++) {
+    for (int k = 0; k < 6; k++) {
+      ck_assert_msg(strcmp(la.text[i * la.ncols + k], lb.text[i * lb.ncols + k]) == 0,
+                    "lorry %d, column %s differs", i + 1, la.header[k]);
+    }
+  }
+  tu_csv_free(&la);
+  tu_csv_free(&lb);
+  const char *files[] = {"damage.csv", "fatigue.csv"};
+  for (int k = 0; k < 2; k++) {
+    tu_csv p, r;
+    read_csv(8, files[k], &p);
+    read_csv(9, files[k], &r);
+    ck_assert_int_eq(p.nrows, r.nrows);
+    double peak = 0.0, d = 0.0;
+    for (int i = 0; i < p.nrows; i++) {
+      double x = tu_csv_get(&p, i, "damage"), y = tu_csv_get(&r, i, "damage");
+      peak = fmax(peak, x);
+      d = fmax(d, fabs(x - y));
+      ck_assert_double_eq(tu_csv_get(&p, i, "cycles"), tu_csv_get(&r, i, "cycles"));
+    }
+    /* ranges to 1e-7 of the peak, damage as their cube */
+    ck_assert_msg(peak > 0.0 && d <= 3e-7 * peak, "%s: damage differs by %g of %g", files[k], d,
+                  peak);
+    tu_csv_free(&p);
+    tu_csv_free(&r);
+  }
+  /* rolling lorries off the axis on two tracks: a damage of their own */
+  tu_csv e;
+  read_csv(10, "fatigue.csv", &e);
+  ck_assert(tu_csv_get(&e, 0, "damage") > 0.0);
+  tu_csv_free(&e);
+}
+END_TEST
+
 int main(void)
 {
   Suite *s = suite_create("passage_roll");
@@ -135,6 +183,7 @@ int main(void)
   tcase_add_test(tc, test_planar_limit_beam);
   tcase_add_test(tc, test_planar_limit_shell);
   tcase_add_test(tc, test_eccentric);
+  tcase_add_test(tc, test_stream_planar_limit);
   suite_add_tcase(s, tc);
   Suite *all[] = {s, NULL};
   return tu_run_suites(all);

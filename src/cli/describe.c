@@ -114,13 +114,22 @@ int gdr_describe_vehicles(const gdr_input *in, FILE *o)
     }
     gdr_vehicle v;
     GDR_CALL(gdr_vbi_deck_vehicle(d, c, &v));
-    fprintf(o, "  %-16s %s, %d DOF, %d axle%s, gross %.4g t, length %.4g m\n", v.name,
-            vehicle_type(v.type), v.ndof, v.naxles, v.naxles > 1 ? "s" : "",
-            v.mass_total * 1e-3, v.length);
-    fprintf(o, "    axle behind front [m] / static load [kN]:");
-    for (int a = 0; a < v.naxles; a++) {
-      fprintf(o, " %.4g / %.4g", v.axle_offset[a], v.static_load[a] * 1e-3);
-      fputs(a + 1 < v.naxles ? "," : "\n", o);
+    const int w = v.rolls ? 2 : 1, na = v.naxles / w;
+    fprintf(o, "  %-16s %s, %d DOF, %d axle%s, gross %.4g t, length %.4g m", v.name,
+            vehicle_type(v.type), v.ndof, na, na > 1 ? "s" : "", v.mass_total * 1e-3, v.length);
+    if (v.rolls) {
+      fprintf(o, ", rolls on wheels %.4g m apart", gdr_vehicle_track(&v));
+    }
+    fprintf(o, v.rolls ? "\n    axle behind front [m] / static load left + right [kN]:"
+                       : "\n    axle behind front [m] / static load [kN]:");
+    for (int a = 0; a < na; a++) {
+      if (v.rolls) {
+        fprintf(o, " %.4g / %.4g + %.4g", v.axle_offset[2 * a], v.static_load[2 * a] * 1e-3,
+                v.static_load[2 * a + 1] * 1e-3);
+      } else {
+        fprintf(o, " %.4g / %.4g", v.axle_offset[a], v.static_load[a] * 1e-3);
+      }
+      fputs(a + 1 < na ? "," : "\n", o);
     }
   }
   return 0;

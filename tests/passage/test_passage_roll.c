@@ -5,6 +5,9 @@
  *    lane over the girder's axis of symmetry the same, its two wheels seeing the same deck;
  *  - off the axis on the road's two tracks its wheels carry and see different loads, and its
  *    deck twists;
+ *  - each wheel loads and sees its own point of the deck (passage-roll-wheels.inp): on a slow
+ *    crossing the VBI's deflection under each wheel is the corrected shell deflection at the node
+ *    it stands on, its residual flexibility included, and the two wheels' differ;
  *  - a lorry stream of Fatigue Load Model 4 with LORRY MODEL=ROLL on identical tracks: the same
  *    lorries and the damage of every element surface of the DYNAMIC (planar) stream.
  * The envelopes agree to 1e-7 of each array's peak: the correction fields' stresses are stored in
@@ -175,6 +178,43 @@ START_TEST(test_stream_planar_limit)
 }
 END_TEST
 
+/* the VBI's deflection under each wheel (contact.csv) when its axle is at x = 20 m against the
+ * shell's at the wheel's node (monitors.csv) */
+START_TEST(test_wheels_own_points)
+{
+  const char *o = tu_run_deck("passage-roll-wheels", "input/verification/passage-roll-wheels.inp");
+  char path[1024];
+  tu_csv c, m;
+  snprintf(path, sizeof path, "%s/step-2/contact.csv", o);
+  ck_assert_int_gt(tu_csv_read(path, &c), 100);
+  snprintf(path, sizeof path, "%s/step-2/monitors.csv", o);
+  ck_assert_int_eq(tu_csv_read(path, &m), c.nrows);
+  double worst = 0.0, wl = 0.0, wr = 0.0;
+  for (int a = 0; a < 2; a++) {
+    int best = 0;
+    for (int i = 0; i < c.nrows; i++) {
+      double x = tu_csv_get(&c, i, "x_R2_m") - 4.0 * a;
+      best = fabs(x - 20.0) < fabs(tu_csv_get(&c, best, "x_R2_m") - 4.0 * a - 20.0) ? i : best;
+    }
+    ck_assert_double_eq_tol(tu_csv_get(&c, best, "x_R2_m") - 4.0 * a, 20.0, 1e-6);
+    for (int side = 0; side < 2; side++) {
+      char col[64];
+      snprintf(col, sizeof col, "w_R2_%d%c_m", a + 1, side ? 'R' : 'L');
+      double wv = tu_csv_get(&c, best, col);
+      double ws = -tu_csv_get(&m, best, side ? "W_R_uz_m" : "W_L_uz_m");
+      worst = fmax(worst, tu_rel(wv, ws));
+      *(side ? &wr : &wl) = ws;
+    }
+  }
+  printf("rolling wheels on their own points: VBI vs shell under the wheels %.2e; deck under the "
+         "left wheel %.6g m, the right %.6g m\n", worst, wl, wr);
+  ck_assert_msg(worst < 1e-4, "VBI vs shell under the wheels: %g", worst);
+  ck_assert_msg(fabs(wr - wl) > 0.1 * wl, "the deck under the wheels: %g and %g m", wl, wr);
+  tu_csv_free(&c);
+  tu_csv_free(&m);
+}
+END_TEST
+
 int main(void)
 {
   Suite *s = suite_create("passage_roll");
@@ -184,6 +224,7 @@ int main(void)
   tcase_add_test(tc, test_planar_limit_shell);
   tcase_add_test(tc, test_eccentric);
   tcase_add_test(tc, test_stream_planar_limit);
+  tcase_add_test(tc, test_wheels_own_points);
   suite_add_tcase(s, tc);
   Suite *all[] = {s, NULL};
   return tu_run_suites(all);

@@ -241,10 +241,13 @@ static const gdr_keyword_spec specs[] = {
      "one line each: SPEED, from, to, step [km/h] (or SPEED, v; 0 < v <= 1000, at most " PSG_STR(
          PSG_SWEEP_MAXSPEED) " speeds); CLASS, A ... H or SMOOTH (at most " PSG_STR(
          PSG_SWEEP_MAXVAL) "); LANE, *LANE names (at most " PSG_STR(
-         GDR_PASSAGE_MAX_VEHICLES) " lanes in the step); at most " PSG_STR(
+         GDR_PASSAGE_MAX_VEHICLES) " lanes in the step); VEHICLE, *VEHICLE names (at most " PSG_STR(
+         PSG_SWEEP_MAXVAL) "); HEADWAY, h [m] (0 < h <= 10000, at most " PSG_STR(
+         PSG_SWEEP_MAXVAL) "; two traffic lines or more); at most " PSG_STR(
          PSG_SWEEP_MAXCASES) " crossings",
-     "many crossings of the *PASSAGE step it follows on one set-up: every combination of speeds "
-     "(of every vehicle), road classes and lanes (of every vehicle), over road realisations"},
+     "many crossings of the *PASSAGE step it follows on one set-up: every combination of "
+     "vehicles, speeds, headways (of every traffic line), road classes and lanes, over road "
+     "realisations"},
     {"FATIGUE DETAIL", GDR_KW_MODEL, 0, psg_fatigue_detail_params,
      "with TYPE=USER: 2 to 9 lines range [MPa], cycles [-], to smaller ranges and more cycles; "
      "otherwise none",
@@ -1182,6 +1185,9 @@ void psg_spec_free(psg_spec *sp)
     gdr_traffic_destroy(&sp->stream.traffic);
     free(sp->stream.cluster);
     sp->stream.cluster = NULL;
+    free(sp->sweep.veh);
+    sp->sweep.veh = NULL;
+    sp->sweep.nveh = 0;
   }
   for (int l = 0; sp && l < sp->nlanes; l++) {
     free(sp->lane[l].xyz);
@@ -1264,14 +1270,16 @@ static int check_stream(const gdr_deck *d, const psg_spec *sp)
 /* the step's *PASSAGE SWEEP, if it has one (its lanes join the traffic's before they are
  * checked) */
 /* Vehicles that roll (sp->rolls): they share one wheel track, and with COUPLING=SHELL the deck is
- * sampled under their wheels (TRACK= left out or the same). The vehicles: the traffic lines', a
- * MODEL=VEHICLES stream's types, or a FLM4 or WIM stream's lorries with LORRY MODEL=ROLL. */
+ * sampled under their wheels (TRACK= left out or the same). The vehicles: the traffic lines' (or
+ * a sweep's VEHICLE values), a MODEL=VEHICLES stream's types, or a FLM4 or WIM stream's lorries
+ * with LORRY MODEL=ROLL. */
 static int roll_setup(const gdr_deck *d, const gdr_deck_card *c, const gdr_param_value *v,
                       psg_spec *sp)
 {
   const psg_stream *st = &sp->stream;
-  const gdr_vehicle *veh = st->on ? st->veh : sp->veh;
-  const int nveh = st->on ? (st->model == PSG_STREAM_VEHICLES ? st->ntypes : 0) : sp->ntraffic;
+  const gdr_vehicle *veh = st->on ? st->veh : (sp->sweep.nveh > 0 ? sp->sweep.veh : sp->veh);
+  const int nveh = st->on ? (st->model == PSG_STREAM_VEHICLES ? st->ntypes : 0)
+                          : (sp->sweep.nveh > 0 ? sp->sweep.nveh : sp->ntraffic);
   double t = 0.0;
   const char *who = "LORRY MODEL=ROLL";
   if (st->on && st->model != PSG_STREAM_VEHICLES && st->lorry_model == GDR_LORRY_ROLL) {

@@ -97,7 +97,14 @@ typedef struct psg_sweep {
   char cls[PSG_SWEEP_MAXVAL];          /* 'A' ... 'H', or 'S' for SMOOTH [-] */
   int nlane;                           /* LANE values, 0: the traffic lines' own [-] */
   int lane[PSG_MAXTRAFFIC];            /* the lane (index into psg_spec.lane) of a case [-] */
+  int nveh;                            /* VEHICLE values, 0: the traffic lines' own [-] */
+  gdr_vehicle *veh;                    /* nveh: the vehicle of every traffic line of a case;
+                                          owned by the step's spec (psg_spec_free) [-] */
+  int nhead;                           /* HEADWAY values, 0: the traffic lines' entry times [-] */
+  double head[PSG_SWEEP_MAXVAL];       /* front axle to front axle of consecutive traffic lines
+                                          when the first enters the deck [m] */
   int line_speed, line_lane;           /* data lines (deck line numbers; 0: none) [-] */
+  int line_vehicle, line_head;         /* [-] */
   int file;                            /* the card's deck file [-] */
   int nreal;                           /* REALISATIONS: seeds seed0, seed0 + 1, ... [-] */
   unsigned long long seed0;            /* SEED, else the ROAD='s [-] */
@@ -243,6 +250,9 @@ void psg_card_path(const gdr_deck *d, const gdr_deck_card *c, const char *name, 
 
 /* The card of keyword kw (upper case) whose NAME= is name (any case), -1 if none. */
 int psg_find_card(const gdr_deck *d, const char *kw, const char *name);
+
+/* The HEADWAY of a sweep's case k [m], < 0 when the sweep has no HEADWAY line. */
+double psg_sweep_headway(const psg_sweep *sw, long k);
 
 /* *PASSAGE SWEEP (sweep_deck.c): its parameter table; the sweep card `card` of the step into
  * sp->sweep, its LANE values' lanes appended to sp->lane (before the lanes are checked: they are
@@ -435,6 +445,8 @@ typedef struct psg_case_row {
   int random_road;               /* 1: seed is the realisation's [-] */
   unsigned long long seed;       /* [-] */
   int lane;                      /* index into psg_spec.lane of its first vehicle [-] */
+  char vehicle[GDR_NAME_LEN];    /* its first vehicle [-] */
+  double headway;                /* a sweep's HEADWAY, < 0: none swept [m] */
   int type;                      /* *TRAFFIC: the lorry's type, -1 for a sweep's case [-] */
   double gross_kn;               /* *TRAFFIC: the lorry's gross weight [kN] */
   double damage_max;             /* *FATIGUE with a set: the crossing's largest damage [-] */

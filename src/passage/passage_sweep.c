@@ -182,6 +182,8 @@ static int case_row(const psg_spec *cs, const psg_result *r, long k, long group,
   snprintf(row->road, sizeof row->road, "%s", cs->has_road ? cs->road.name : "SMOOTH");
   row->seed = row->random_road ? cs->road.seed : 0;
   row->lane = cs->lane_of[0];
+  snprintf(row->vehicle, sizeof row->vehicle, "%s", cs->veh[0].name);
+  row->headway = cs->sweep.on ? psg_sweep_headway(&cs->sweep, k) : -1.0;
   row->min_force = r->min_force;
   row->steps = r->nt;
   row->contact_lost = r->contact_lost;

@@ -1,6 +1,6 @@
 /* sweep_deck.c — reads *PASSAGE SWEEP, the crossings a passage step runs on one set-up
- * (docs/passage.md, "Sweeps"): every combination of its SPEED, CLASS and LANE values over
- * REALISATIONS road realisations, and each case as the spec of one crossing. */
+ * (docs/passage.md, "Sweeps"): every combination of its VEHICLE, SPEED, HEADWAY, CLASS and LANE
+ * values over REALISATIONS road realisations, and each case as the spec of one crossing. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -26,16 +26,53 @@ const gdr_param_spec psg_sweep_params[] = {
 };
 
 /* the first field of a data line and the values after it */
-enum { SL_SPEED, SL_CLASS, SL_LANE };
-static const gdr_param_spec f_key = {
-    "quantity", GDR_PK_WORD, 0, 1, 0, "SPEED|CLASS|LANE", NULL, NULL, "what the line sweeps"};
+enum { SL_SPEED, SL_CLASS, SL_LANE, SL_VEHICLE, SL_HEADWAY, SL_COUNT };
+static const gdr_param_spec f_key = {"quantity", GDR_PK_WORD, 0, 1, 0,
+                                     "SPEED|CLASS|LANE|VEHICLE|HEADWAY", NULL, NULL,
+                                     "what the line sweeps"};
 static const gdr_param_spec f_values[] = {
     [SL_SPEED] = {"speed", GDR_PK_REAL, GDR_PF_GT_MIN, 0, 1000, NULL, "km/h", NULL,
                   "speeds: from, to, step or one"},
     [SL_CLASS] = {"class", GDR_PK_WORD, 0, 1, 0, "A|B|C|D|E|F|G|H|SMOOTH", NULL, NULL,
                   "ISO 8608 classes or SMOOTH"},
     [SL_LANE] = {"lane", GDR_PK_NAME, 0, 1, 0, NULL, NULL, NULL, "a *LANE"},
+    [SL_VEHICLE] = {"vehicle", GDR_PK_NAME, 0, 1, 0, NULL, NULL, NULL,
+                    "a *VEHICLE: every traffic line's in the case"},
+    [SL_HEADWAY] = {"headway", GDR_PK_REAL, GDR_PF_GT_MIN, 0, 10000, NULL, "m", NULL,
+                    "front axle to front axle of consecutive traffic lines as the first enters"},
 };
+
+/* a VEHICLE line: the *VEHICLEs, each once, into sw->veh */
+static int sweep_vehicles(const gdr_deck *d, const gdr_deck_card *c, const gdr_deck_line *dl,
+                          const gdr_param_value *v, int n, psg_spec *sp)
+{
+  psg_sweep *sw = &sp->sweep;
+  sw->veh = calloc((size_t)n, sizeof *sw->veh);
+  GDR_CHECK(sw->veh, GDR_ERR_NOMEM, "*PASSAGE SWEEP: out of memory");
+  sw->line_vehicle = dl->line;
+  for (int k = 0; k < n; k++) {
+    int vc = psg_find_card(d, "VEHICLE", v[k].text);
+    if (vc < 0) {
+      return gdr_deck_error(d, dl->file, dl->line, c->keyword, "VEHICLE: no *VEHICLE named %s",
+                            v[k].text);
+    }
+    GDR_CALL(gdr_vbi_deck_vehicle(d, vc, &sw->veh[k]));
+    sw->nveh = k + 1;
+    for (int j = 0; j < k; j++) {
+      if (strcmp(sw->veh[j].name, sw->veh[k].name) == 0) {
+        return gdr_deck_error(d, dl->file, dl->line, c->keyword, "VEHICLE: %s given twice",
+                              v[k].text);
+      }
+    }
+    if (sp->ntraffic * sw->veh[k].naxles > GDR_VBI_MAXCONTACT) {
+      return gdr_deck_error(d, dl->file, dl->line, c->keyword,
+                            "VEHICLE: %d traffic lines of %s have %d contacts, at most %d",
+                            sp->ntraffic, sw->veh[k].name, sp->ntraffic * sw->veh[k].naxles,
+                            GDR_VBI_MAXCONTACT);
+    }
+  }
+  return 0;
+}
 
 /* the lane named `name` in sp->lane, appended (read from its *LANE card) when new */
 static int sweep_lane(const gdr_deck *d, const gdr_model *m, const gdr_deck_card *c,
@@ -82,6 +119,22 @@ static int sweep_line(const gdr_deck *d, const gdr_model *m, const gdr_deck_card
       sw->cls[k] = v[k].integer < 8 ? (char)('A' + v[k].integer) : 'S';
     }
     sw->nclass = n;
+    return 0;
+  }
+  if (q == SL_VEHICLE) {
+    return sweep_vehicles(d, c, dl, v, n, sp);
+  }
+  if (q == SL_HEADWAY) {
+    if (sp->ntraffic < 2) {
+      return gdr_deck_error(d, dl->file, dl->line, c->keyword,
+                            "HEADWAY: the *PASSAGE has one traffic line; a headway is between "
+                            "two or more");
+    }
+    for (int k = 0; k < n; k++) {
+      sw->head[k] = v[k].real;
+    }
+    sw->nhead = n;
+    sw->line_head = dl->line;
     return 0;
   }
   if (!sp->named_lanes) {
@@ -150,16 +203,18 @@ int psg_sweep_read(const gdr_deck *d, const gdr_model *m, int card, psg_spec *sp
   sw->nreal = v[0].given ? v[0].integer : 1;
   if (c->ndata < 1) {
     return gdr_deck_error(d, c->file, c->line, c->keyword,
-                          "expected data lines: SPEED, from, to, step [km/h] (or speeds), CLASS, "
-                          "classes, LANE, lanes (one line each)");
+                          "expected data lines: SPEED, from, to, step [km/h] (or one speed), "
+                          "CLASS, classes, LANE, lanes, VEHICLE, vehicles, HEADWAY, headways [m] "
+                          "(one line each)");
   }
-  int seen[3] = {0, 0, 0};
+  int seen[SL_COUNT] = {0};
   for (int i = 0; i < c->ndata; i++) {
     GDR_CALL(sweep_line(d, m, c, &c->data[i], seen, sp));
   }
   GDR_CALL(sweep_road(d, c, v, sp));
   double n = (double)(sw->nspeed > 0 ? sw->nspeed : 1) * (sw->nclass > 0 ? sw->nclass : 1) *
-             (sw->nlane > 0 ? sw->nlane : 1) * sw->nreal;
+             (sw->nlane > 0 ? sw->nlane : 1) * (sw->nveh > 0 ? sw->nveh : 1) *
+             (sw->nhead > 0 ? sw->nhead : 1) * sw->nreal;
   if (n > PSG_SWEEP_MAXCASES) {
     return gdr_deck_error(d, c->file, c->line, c->keyword, "%.0f crossings; at most %d", n,
                           PSG_SWEEP_MAXCASES);
@@ -168,34 +223,57 @@ int psg_sweep_read(const gdr_deck *d, const gdr_model *m, int card, psg_spec *sp
   return 0;
 }
 
-/* case k's indices: speed (slowest), class, lane, realisation (fastest) */
-static void case_index(const psg_sweep *sw, long k, int *is, int *ic, int *il, int *ir)
+/* case k's indices: vehicle (slowest), speed, headway, class, lane, realisation (fastest) */
+typedef struct case_ix {
+  int v, s, h, c, l, r;
+} case_ix;
+
+static case_ix case_index(const psg_sweep *sw, long k)
 {
   const int ns = sw->nspeed > 0 ? sw->nspeed : 1, nc = sw->nclass > 0 ? sw->nclass : 1;
-  const int nl = sw->nlane > 0 ? sw->nlane : 1;
-  *ir = (int)(k % sw->nreal);
+  const int nl = sw->nlane > 0 ? sw->nlane : 1, nh = sw->nhead > 0 ? sw->nhead : 1;
+  const int nv = sw->nveh > 0 ? sw->nveh : 1;
+  case_ix x;
+  x.r = (int)(k % sw->nreal);
   k /= sw->nreal;
-  *il = (int)(k % nl);
+  x.l = (int)(k % nl);
   k /= nl;
-  *ic = (int)(k % nc);
-  *is = (int)(k / nc % ns);
+  x.c = (int)(k % nc);
+  k /= nc;
+  x.h = (int)(k % nh);
+  k /= nh;
+  x.s = (int)(k % ns);
+  x.v = (int)(k / ns % nv);
+  return x;
+}
+
+double psg_sweep_headway(const psg_sweep *sw, long k)
+{
+  return sw->nhead > 0 ? sw->head[case_index(sw, k).h] : -1.0;
 }
 
 void psg_sweep_case(const psg_spec *base, long k, psg_spec *cs, long *group, int *real)
 {
   const psg_sweep *sw = &base->sweep;
-  int is, ic, il, ir;
-  case_index(sw, k, &is, &ic, &il, &ir);
+  const case_ix x = case_index(sw, k);
+  const int ic = x.c, ir = x.r;
   *cs = *base;
   cs->out_interval = 0.0;
   for (int i = 0; i < cs->ntraffic; i++) {
+    if (sw->nveh > 0) {
+      cs->veh[i] = sw->veh[x.v];
+    }
     cs->tr[i].vehicle = &cs->veh[i];
     if (sw->nspeed > 0) {
-      cs->tr[i].speed = sw->speed[is] / GDR_KMH;
+      cs->tr[i].speed = sw->speed[x.s] / GDR_KMH;
     }
     if (sw->nlane > 0) {
-      cs->lane_of[i] = sw->lane[il];
+      cs->lane_of[i] = sw->lane[x.l];
     }
+  }
+  /* HEADWAY: line i was i h behind the first line's front axle as it entered */
+  for (int i = 1; i < cs->ntraffic && sw->nhead > 0; i++) {
+    cs->tr[i].entry_time = cs->tr[0].entry_time + i * sw->head[x.h] / cs->tr[i].speed;
   }
   if (sw->nclass > 0) {
     psg_road *r = &cs->road;
@@ -227,18 +305,19 @@ int psg_sweep_check(const gdr_deck *d, const psg_spec *sp,
                     int (*check)(const gdr_deck *d, int file, int line, const psg_spec *cs))
 {
   const psg_sweep *sw = &sp->sweep;
-  const int line =
-      sw->line_speed ? sw->line_speed : (sw->line_lane ? sw->line_lane : d->cards[sw->card].line);
+  const int line = sw->line_speed     ? sw->line_speed
+                   : sw->line_vehicle ? sw->line_vehicle
+                   : sw->line_head    ? sw->line_head
+                   : sw->line_lane    ? sw->line_lane
+                                      : d->cards[sw->card].line;
   psg_spec *cs = malloc(sizeof *cs);
   GDR_CHECK(cs, GDR_ERR_NOMEM, "*PASSAGE SWEEP: out of memory");
   int rc = 0;
-  const long per_speed = sw->ncase / (sw->nspeed > 0 ? sw->nspeed : 1);
-  const long per_lane = sw->nreal;
-  for (long k = 0; k < sw->ncase && rc == 0; k += per_lane) {
+  for (long k = 0; k < sw->ncase && rc == 0; k += sw->nreal) {
     long g;
     int r;
-    /* the interval depends on the speed and the lane only: one class each */
-    if (sw->nclass > 1 && (k % per_speed) >= per_speed / sw->nclass) {
+    /* the interval depends on the vehicle, speed, headway and lane, not on the road */
+    if (case_index(sw, k).c > 0) {
       continue;
     }
     psg_sweep_case(sp, k, cs, &g, &r);

@@ -93,6 +93,13 @@ static int case_fields(gdr_csv *w, const sweep_ctx *o, const psg_case_row *row)
   return 0;
 }
 
+/* a sweep's case: its vehicle and headway (empty when the sweep has no HEADWAY line) */
+static int sweep_case_fields(gdr_csv *w, const psg_case_row *row)
+{
+  GDR_CALL(gdr_csv_str(w, row->vehicle));
+  return row->headway >= 0.0 ? gdr_csv_double(w, row->headway) : gdr_csv_str(w, "");
+}
+
 /* a case's sigma_x DAF and extremes with their elements and surfaces */
 static int case_extremes(gdr_csv *w, const sweep_ctx *o, const psg_case_row *row)
 {
@@ -105,7 +112,8 @@ static int case_extremes(gdr_csv *w, const sweep_ctx *o, const psg_case_row *row
   return 0;
 }
 
-/* a case's row: sweep.csv (case, group, speed, road, seed, lane, realisation) or lorries.csv
+/* a case's row: sweep.csv (case, group, speed, road, seed, lane, vehicle, headway,
+ * realisation) or lorries.csv
  * (lorry, type, speed, road, seed, lane, gross weight), then the quantities */
 static int sweep_rows(gdr_csv *w, const void *arg)
 {
@@ -128,6 +136,7 @@ static int sweep_rows(gdr_csv *w, const void *arg)
     if (stream) {
       GDR_CALL(gdr_csv_double(w, row->gross_kn));
     } else {
+      GDR_CALL(sweep_case_fields(w, row));
       GDR_CALL(gdr_csv_int(w, row->real));
     }
     GDR_CALL(gdr_csv_doubles(w, sw->ndaf, sw->daf + (size_t)k * sw->ndaf));
@@ -155,7 +164,7 @@ static char *sweep_header(const sweep_ctx *o)
     return NULL;
   }
   int n = snprintf(h, len, "%s",
-                   !o->sp->stream.on  ? "case,group,speed_kmh,road,seed,lane,realisation"
+                   !o->sp->stream.on  ? "case,group,speed_kmh,road,seed,lane,vehicle,headway_m,realisation"
                    : psg_by_type(o->sp) ? "lorry,type,speed_kmh,road,seed,lane,gross_weight_kn"
                                         : "event,lorries,t_s,type,speed_kmh,road,seed,lane,"
                                           "gross_weight_kn");
@@ -199,6 +208,7 @@ static int group_rows(gdr_csv *w, const sweep_ctx *o, const long *idx, int n, do
     } else {
       GDR_CALL(gdr_csv_int(w, first->group + 1));
       GDR_CALL(case_fields(w, o, first));
+      GDR_CALL(sweep_case_fields(w, first));
     }
     GDR_CALL(gdr_csv_int(w, n));
     GDR_CALL(gdr_csv_str(w, name));
@@ -209,7 +219,8 @@ static int group_rows(gdr_csv *w, const sweep_ctx *o, const long *idx, int n, do
   return 0;
 }
 
-/* one row per group (a sweep's speed, class and lane; a stream's lorry type) and quantity; a
+/* one row per group (a sweep's vehicle, speed, headway, class and lane; a stream's lorry type)
+ * and quantity; a
  * stream's type without lorries has none */
 static int stats_rows(gdr_csv *w, const void *arg)
 {
@@ -341,7 +352,8 @@ int psg_sweep_write(const char *dir, const gdr_model *m, const psg_spec *sp, con
   free(h);
   GDR_CALL(rc);
   GDR_CALL(psg_write_csv(dir, stream ? "traffic_stats.csv" : "sweep_stats.csv",
-                         !stream ? "group,speed_kmh,road,seed,lane,cases,quantity,unit,mean,sd,cov,p95"
+                         !stream ? "group,speed_kmh,road,seed,lane,vehicle,headway_m,cases,quantity,unit,"
+                                   "mean,sd,cov,p95"
                          : alone ? "type,lorries,quantity,unit,mean,sd,cov,p95"
                                  : "lorries_together,events,quantity,unit,mean,sd,cov,p95",
                          0, stats_rows, &o));
@@ -395,9 +407,10 @@ void psg_sweep_report(const gdr_model *m, const psg_spec *sp, const psg_result *
     fputc('\n', log);
   } else {
     fprintf(log,
-            "  sweep: %ld crossings (%d speed(s) x %d road class(es) x %d lane(s) x %d "
-            "realisation(s)) on one set-up\n",
-            sw->ncase, s->nspeed > 0 ? s->nspeed : 1, s->nclass > 0 ? s->nclass : 1,
+            "  sweep: %ld crossings (%d vehicle(s) x %d speed(s) x %d headway(s) x %d road "
+            "class(es) x %d lane(s) x %d realisation(s)) on one set-up\n",
+            sw->ncase, s->nveh > 0 ? s->nveh : 1, s->nspeed > 0 ? s->nspeed : 1,
+            s->nhead > 0 ? s->nhead : 1, s->nclass > 0 ? s->nclass : 1,
             s->nlane > 0 ? s->nlane : 1, s->nreal);
   }
   for (int i = 0; i < PSG_NEXTREME && sp->envelope; i++) {

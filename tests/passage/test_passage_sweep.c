@@ -12,7 +12,10 @@
  *  - *FATIGUE in a sweep: the damage and cycles of every element surface and monitor are the sums
  *    of the two crossings run alone, and the life damage is their mean per crossing times the
  *    crossings of the design life;
- *  - STRESS INTERVAL: the envelope at the sampled steps, the monitors at every step. */
+ *  - STRESS INTERVAL: the envelope at the sampled steps, the monitors at every step;
+ *  - VEHICLE and HEADWAY lines (input/verification/passage-sweep-convoy.inp): each case of a
+ *    two-lorry convoy (2 vehicles x 2 headways) equals the same convoy run as its own step, the
+ *    second lorry entering headway / speed after the first, and the envelope is the cases'. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -365,6 +368,49 @@ START_TEST(test_stress_interval)
 }
 END_TEST
 
+/* a convoy sweep over the vehicle and the headway: each row is its own step's */
+START_TEST(test_vehicle_headway)
+{
+  const char *o = tu_run_deck("passage-sweep-convoy", "input/verification/passage-sweep-convoy.inp");
+  static const char *const veh[4] = {"HGV40", "HGV40", "RIGID18", "RIGID18"};
+  static const double head[4] = {15.0, 30.0, 15.0, 30.0};
+  tu_csv sw;
+  read_csv(o, 2, "sweep.csv", &sw);
+  ck_assert_int_eq(sw.nrows, 4);
+  for (int k = 0; k < 4; k++) {
+    ck_assert_str_eq(cell(&sw, k, "vehicle"), veh[k]);
+    ck_assert_double_eq(tu_csv_get(&sw, k, "headway_m"), head[k]);
+    ck_assert_int_eq((int)tu_csv_get(&sw, k, "group"), k + 1);
+    tu_csv daf, ex;
+    read_csv(o, k + 3, "daf.csv", &daf);
+    read_csv(o, k + 3, "extremes.csv", &ex);
+    for (int r = 0; r < daf.nrows; r++) {
+      char col[160];
+      snprintf(col, sizeof col, "daf_%s_%s", cell(&daf, r, "monitor"), cell(&daf, r, "quantity"));
+      same(tu_csv_get(&sw, k, col), tu_csv_get(&daf, r, "daf"), 0.0, col, k);
+    }
+    ck_assert_int_eq(ex.nrows, 13);
+    for (int r = 0; r < ex.nrows; r++) {
+      char col[160];
+      snprintf(col, sizeof col, "%s_%s_pa", cell(&ex, r, "quantity"), cell(&ex, r, "kind"));
+      same(tu_csv_get(&sw, k, col), tu_csv_get(&ex, r, "value_pa"), 0.0, col, k);
+      snprintf(col, sizeof col, "%s_%s_element", cell(&ex, r, "quantity"), cell(&ex, r, "kind"));
+      ck_assert_int_eq((int)tu_csv_get(&sw, k, col), (int)tu_csv_get(&ex, r, "element"));
+    }
+    tu_csv_free(&daf);
+    tu_csv_free(&ex);
+  }
+  tu_csv_free(&sw);
+  char cmd[4096];
+  snprintf(cmd, sizeof cmd,
+           "/usr/bin/python3 tools/vtu_check.py %s/step-2/envelope.vtu --envelope-of "
+           "%s/step-3/envelope.vtu,%s/step-4/envelope.vtu,%s/step-5/envelope.vtu,"
+           "%s/step-6/envelope.vtu",
+           o, o, o, o, o);
+  ck_assert_msg(system(cmd) == 0, "the convoy sweep's envelope is not its cases' extreme");
+}
+END_TEST
+
 static Suite *sweep_suite(void)
 {
   Suite *s = suite_create("passage_sweep");
@@ -375,6 +421,7 @@ static Suite *sweep_suite(void)
   tcase_add_test(tc, test_stats);
   tcase_add_test(tc, test_fatigue_sums);
   tcase_add_test(tc, test_stress_interval);
+  tcase_add_test(tc, test_vehicle_headway);
   suite_add_tcase(s, tc);
   return s;
 }

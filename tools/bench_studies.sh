@@ -5,19 +5,21 @@
 #     classes A, B x 5 realisations);
 #  2. flm4-all: *TRAFFIC with N FLM4 lorries (long-distance mix, 80 +- 10 km/h, class B road),
 #     the damage of sigma_x at both faces of every element (*FATIGUE, ELSET=ALL, FACES);
-#  3. flm4-mon: the same stream with ENVELOPE=NO, the damage at the two monitors only.
+#  3. flm4-set: case 2 with ENVELOPE=NO: the damage of every element surface from the counted
+#     rows alone, without the envelope;
+#  4. flm4-mon: the same stream with ENVELOPE=NO, the damage at the two monitors only.
 # For each: wall time, the set-up and crossing times the program prints, peak RSS; the crossings'
 # rate in row-steps per second (stress rows x time steps of all crossings / crossing time).
 # Usage: tools/bench_studies.sh [-n LORRIES] [-r REPEATS] [-b BUILD_DIR] [-c CASES]
 #   -n  lorries of the streams (default 1000)
 #   -r  runs per case (default 1: one run of case 2 takes minutes)
-#   -c  the cases to run, e.g. "sweep flm4-mon" (default all three)
+#   -c  the cases to run, e.g. "sweep flm4-mon" (default all four)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 N=1000
 REP=1
 BUILD=build
-CASES="sweep flm4-all flm4-mon"
+CASES="sweep flm4-all flm4-set flm4-mon"
 while getopts "n:r:b:c:" opt; do
   case $opt in
   n) N=$OPTARG ;;
@@ -32,7 +34,7 @@ if [ "$BUILD" = build ]; then
 fi
 GIRDER=$BUILD/girder
 tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+trap '[ -n "${KEEP:-}" ] || rm -rf "$tmp"' EXIT
 model=$(sed -n '1,/^\*STEP, NAME=MODES/p' input/box40.inp | sed '$d')
 modes=$'*STEP, NAME=MODES\n*FREQUENCY\n20\n*END STEP'
 mon=$'*PASSAGE MONITOR\nBF_MID, ELEMENT AT, 20.0, -1.5, -2.275, BOTTOM\nW_MID, NODE AT, 20.0, 0.0, -2.275'
@@ -51,9 +53,10 @@ CLASS, A, B
 $mon
 *END STEP
 EOD
-for f in all mon; do
+for f in all set mon; do
   fat="*FATIGUE, DETAIL=D71, ELSET=ALL, COMPONENT=SXX, SURFACES=FACES"
   env=""
+  [ $f = set ] && env=", ENVELOPE=NO"
   [ $f = mon ] && fat="*FATIGUE, DETAIL=D71, COMPONENT=SXX" && env=", ENVELOPE=NO"
   cat >"$tmp/flm4-$f.inp" <<EOD
 $model
@@ -77,6 +80,7 @@ for c in $CASES; do
     # stress rows (18 per element) x the time steps of every crossing (the steps column)
     rows=$(awk '/model:/ { print 18 * $4; exit }' <<<"$out")
     [ "$c" = flm4-mon ] && rows=0 # no envelope: no stress rows
+    [ "$c" = flm4-set ] && rows=$((rows / 9)) # sigma_x at the two faces of every element
     csv=$tmp/out/step-2/sweep.csv
     [ -f "$csv" ] || csv=$tmp/out/step-2/lorries.csv
     steps=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "steps") k = i }

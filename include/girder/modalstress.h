@@ -35,6 +35,11 @@ typedef struct gdr_modalstress {
 int gdr_modalstress_create(const gdr_model *model, gdr_modalstress **out);
 void gdr_modalstress_destroy(gdr_modalstress **ms);
 
+/* Keep live only the rows r with keep[r] (nrow flags): the others become rows that every field
+ * leaves at zero (live -1), so that the fields are evaluated on the kept rows alone (a study that
+ * needs the stresses of a few components only). The operators are compacted in place. */
+int gdr_modalstress_restrict(gdr_modalstress *ms, const unsigned char *keep);
+
 /* S (nrow x nf, leading dimension lds) = stresses of the nf full-DOF fields U (6 nnodes x nf,
  * leading dimension ldu) [Pa]. work: 42 nf doubles. */
 void gdr_modalstress_apply(const gdr_modalstress *ms, int nf, const double *U, size_t ldu,

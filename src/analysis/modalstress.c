@@ -93,6 +93,45 @@ static int build_block(const gdr_model *model, gdr_modalstress *ms, int k, int e
   return 0;
 }
 
+int gdr_modalstress_restrict(gdr_modalstress *ms, const unsigned char *keep)
+{
+  int nlive = 0;
+  for (int k = 0; k < ms->nelems; k++) {
+    const int l0 = ms->eoff[k], nl = ms->eoff[k + 1] - l0;
+    const double *Bo = ms->B + (size_t)l0 * GDR_SHELL_NDOF; /* the block's rows before */
+    int rows[GDR_MS_ROWS], nk = 0;
+    for (int i = 0; i < GDR_MS_ROWS; i++) {
+      const int r = k * GDR_MS_ROWS + i, l = ms->live[r];
+      if (l >= 0 && keep[r]) {
+        rows[nk++] = l - l0;
+      }
+    }
+    /* in place: the block moves down to nlive (<= l0) and shrinks; its rows are read before
+     * they are overwritten, d by d, since nlive + d nk + i <= l0 + d nl + rows[i] */
+    double *Bn = ms->B + (size_t)nlive * GDR_SHELL_NDOF;
+    for (int d = 0; d < GDR_SHELL_NDOF; d++) {
+      for (int i = 0; i < nk; i++) {
+        Bn[(size_t)d * nk + i] = Bo[(size_t)d * nl + rows[i]];
+      }
+    }
+    ms->eoff[k] = nlive;
+    for (int i = 0, j = 0; i < GDR_MS_ROWS; i++) {
+      const int r = k * GDR_MS_ROWS + i;
+      if (ms->live[r] >= 0 && keep[r]) {
+        ms->live[r] = nlive + j;
+        ms->full[nlive + j] = r;
+        j++;
+      } else {
+        ms->live[r] = -1;
+      }
+    }
+    nlive += nk;
+  }
+  ms->eoff[ms->nelems] = nlive;
+  ms->nlive = nlive;
+  return 0;
+}
+
 int gdr_modalstress_create(const gdr_model *model, gdr_modalstress **out)
 {
   *out = NULL;

@@ -906,6 +906,32 @@ static void keep_rows(const gdr_model *m, const psg_spec *sp, const gdr_modalstr
   }
 }
 
+/* ENVELOPE=NO: the rows of the monitored element surfaces (every component) and, with *FATIGUE
+ * on an element set, of its counted surfaces (the counted component, or every one for P1 and
+ * the signed von Mises stress) stay live; the stresses of no other row are needed. */
+static int restrict_rows(const gdr_model *m, const psg_spec *sp, gdr_modalstress *ms)
+{
+  unsigned char *keep = calloc((size_t)ms->nrow + 1, 1);
+  GDR_CHECK(keep, GDR_ERR_NOMEM, "*PASSAGE: out of memory");
+  for (int k = 0; k < sp->nmon; k++) {
+    const int row = psg_monitor_row(sp, ms, k);
+    for (int c = 0; c < 6 && row >= 0; c++) {
+      keep[row + c] = 1;
+    }
+  }
+  const psg_fatigue *fa = &sp->fat;
+  for (int i = 0; fa->on && fa->elset >= 0 && i < m->elsets[fa->elset].n; i++) {
+    const int b = ms->block[m->elsets[fa->elset].item[i]];
+    for (int q = 0; q < GDR_MS_ROWS && b >= 0; q++) {
+      const int counted = fa->comp >= 6 || q % 6 == fa->comp;
+      keep[b * GDR_MS_ROWS + q] |= (unsigned char)(((fa->surf_mask >> (q / 6)) & 1) && counted);
+    }
+  }
+  int rc = gdr_modalstress_restrict(ms, keep);
+  free(keep);
+  return rc;
+}
+
 /* stress_fields' work */
 static int stress_fields_make(const gdr_model *m, const psg_spec *sp,
                               const gdr_modal_result *modes, work *w, psg_result *r)
@@ -915,6 +941,9 @@ static int stress_fields_make(const gdr_model *m, const psg_spec *sp,
   GDR_CALL(gdr_modalstress_create(m, &r->ms));
   w->ms = r->ms;
   r->nrow = w->ms->nrow;
+  if (!sp->envelope) {
+    GDR_CALL(restrict_rows(m, sp, r->ms));
+  }
   int nlive = w->ms->nlive;
   w->S = gdr_mem_alloc(sizeof(double) * ((size_t)nlive * M + 1));
   double *wk = malloc(sizeof(double) * GDR_SHELL_NDOF * (size_t)M);
@@ -1154,6 +1183,9 @@ static void tile_step(const psg_spec *sp, const work *w, psg_result *r, const mo
     mx[k] = (v > mx[k]) | (v != v) ? v : mx[k];
     mn[k] = (v < mn[k]) | (v != v) ? v : mn[k];
   }
+  if (!sp->envelope) {
+    return; /* ENVELOPE=NO with *FATIGUE on a set: its rows' stresses (and their check) only */
+  }
   for (int g = 0; g < ng; g++) {
     double s[6];
     for (int c = 0; c < 6; c++) {
@@ -1240,8 +1272,10 @@ static int tile_rows(const psg_spec *sp, work *w, psg_result *r, const mon_map *
       }
       extreme_steps(b.C, t.rb, t0, tb, k, t.mx, b.omx, t.imx);
       extreme_steps(b.C, t.rb, t0, tb, k, t.mn, b.omn, t.imn);
-      extreme_steps(b.J2, t.ng, t0, tb, k, t.vmx, b.ovmx, t.ivmx);
-      extreme_steps(b.J2, t.ng, t0, tb, k, t.vmn, b.ovmn, t.ivmn);
+      if (sp->envelope) {
+        extreme_steps(b.J2, t.ng, t0, tb, k, t.vmx, b.ovmx, t.ivmx);
+        extreme_steps(b.J2, t.ng, t0, tb, k, t.vmn, b.ovmn, t.ivmn);
+      }
       if (w->fat_of_live) {
         GDR_CALL_GOTO(rc, done, psg_fat_tile_feed(&b.ft, &sp->fat.curve, b.C, t.rb, tb, r));
       }
@@ -1361,7 +1395,8 @@ static void first_nonfinite(int n, const double *ext, const int *it, long *n_fir
 /* The envelopes hold every step's stresses and squared von Mises stresses, a NaN included
  * (tile_step keeps it), so a non-finite stress at any step of any element is found here, the
  * earliest with its element, surface and step (before the von Mises square roots). */
-static int check_envelope(const gdr_model *m, const work *w, const psg_result *r)
+static int check_envelope(const gdr_model *m, const psg_spec *sp, const work *w,
+                          const psg_result *r)
 {
   static const char *const comp[6] = {"sxx", "syy", "szz", "sxy", "syz", "sxz"};
   static const char *const surf[3] = {"top", "mid", "bottom"};
@@ -1370,7 +1405,7 @@ static int check_envelope(const gdr_model *m, const work *w, const psg_result *r
   int k[3] = {-1, -1, -1}; /* live row of a max, of a min; group of a von Mises max */
   first_nonfinite(ms->nlive, w->emx, w->eimx, &n, &k[0]);
   first_nonfinite(ms->nlive, w->emn, w->eimn, &n, &k[1]);
-  first_nonfinite(ms->nrow / 6, r->mis_max, r->mis_imax, &n, &k[2]);
+  first_nonfinite(sp->envelope ? ms->nrow / 6 : 0, r->mis_max, r->mis_imax, &n, &k[2]);
   if (n >= w->nt) {
     return 0;
   }
@@ -1400,7 +1435,7 @@ static int envelope(const gdr_model *m, const psg_spec *sp, work *w, psg_result 
   rc = tile_loop(sp, w, r, mm, frame_of);
   gdr_progress_end(w->progress);
   GDR_CALL_GOTO(rc, done, rc);
-  GDR_CALL_GOTO(rc, done, check_envelope(m, w, r));
+  GDR_CALL_GOTO(rc, done, check_envelope(m, sp, w, r));
   /* envelopes of every row: a row that is zero in every field is zero at every step (its
    * extreme first reached at step 0) */
   for (int k = 0; k < r->nrow; k++) {
@@ -1483,9 +1518,9 @@ int psg_crossing(const gdr_model *m, const psg_spec *sp, const gdr_modal_result 
   GDR_CALL(modal_histories(sp, modes, w, r));
   GDR_CALL(check_modal(M, w->nt, w->Q, w->Qs, r->t));
   mon_map mm[PSG_MAXMON];
-  if (sp->envelope) {
+  if (sp->envelope || psg_fat_set(sp)) { /* ENVELOPE=NO: the counted rows of *FATIGUE's set */
     GDR_CALL(envelope(m, sp, w, r, mm));
-    if (sp->stress_every > 1) { /* the monitors at every step, the envelope at the sampled ones */
+    if (sp->stress_every > 1 || !sp->envelope) { /* the monitors at every step */
       GDR_CALL(psg_monitor_stresses(sp, w, r, mm));
     }
   } else {

@@ -132,8 +132,9 @@ static const gdr_param_spec p_passage[] = {
                      PSG_STR(PSG_APPROACH_DEFAULT), "road driven before the span"},
     [PP_ENVELOPE] = {"ENVELOPE", GDR_PK_WORD, 0, NOLIM, "YES|NO", NULL, "YES",
                      "YES: the stress envelope of every element (envelope.vtu, extremes, frames, "
-                     "*FATIGUE of an element set); NO: the monitors' histories only, for long "
-                     "fatigue streams at a few details"},
+                     "*FATIGUE of an element set); NO: the stresses of what is counted only (the "
+                     "monitors' histories, the counted rows of *FATIGUE's element set), for long "
+                     "fatigue streams"},
     [PP_STRESS_INTERVAL] = {"STRESS INTERVAL", GDR_PK_REAL, GDR_PF_GT_MIN, 0, NOMAX, NULL, "s",
                             "DT",
                             "time between the steps the stress envelope and *FATIGUE of an "
@@ -1414,13 +1415,6 @@ int psg_parse(const gdr_deck *d, const gdr_model *m, int step, psg_spec *sp)
    * a sweep's cases, or the one crossing */
   sp->fat.crossings = sp->stream.on ? (double)sp->stream.traffic->n
                                     : (psg_ncase(sp) > 0 ? (double)psg_ncase(sp) : 1.0);
-  if (!sp->envelope && sp->fat.on && sp->fat.elset >= 0) {
-    const gdr_deck_card *fc = &d->cards[sp->fat.card];
-    return gdr_deck_error(d, fc->file, fc->line, fc->keyword,
-                          "ELSET=%s: the damage of an element set is counted in the stress "
-                          "envelope, and the step has ENVELOPE=NO (the monitors only)",
-                          m->elsets[sp->fat.elset].name);
-  }
   return 0;
 }
 

@@ -195,6 +195,12 @@ static inline int psg_by_type(const psg_spec *sp)
   return sp->stream.on && sp->stream.arrival == GDR_ARRIVAL_ALONE;
 }
 
+/* *FATIGUE counts an element set (not the monitors only). */
+static inline int psg_fat_set(const psg_spec *sp)
+{
+  return sp->fat.on && sp->fat.elset >= 0;
+}
+
 /* The cases of a study on one set-up: a sweep's or a stream's lorries; 0 for a single crossing. */
 static inline long psg_ncase(const psg_spec *sp)
 {

@@ -427,7 +427,9 @@ static int run_cases(const gdr_model *m, const psg_spec *sp, const gdr_modal_res
                      gdr_progress *progress)
 {
   const long ncase = sw->ncase;
-  const int parallel = !sp->envelope && w->nthreads > 1 && ncase > 2;
+  /* the damage of an element set is summed in case order: those crossings run in turn, each
+   * on the run's threads */
+  const int parallel = !sp->envelope && !psg_fat_set(sp) && w->nthreads > 1 && ncase > 2;
   for (long k = 0; k < (parallel ? 1 : ncase); k++) {
     int rc = sweep_case_run(m, sp, modes, k, cs, w, r, e, sw);
     if (rc < 0) {

@@ -10,7 +10,8 @@
  *  - the FLM4 step of the deck draws its five lorries, and EN 1991-2's form of the step (the
  *    *TRAFFIC card with 1,000 lorries) reads;
  *  - ENVELOPE=NO (step 4) gives step 2's monitor DAFs and damage without the field output, and
- *    on a *PASSAGE of its own the envelope's monitors and DAFs;
+ *    on a *PASSAGE of its own the envelope's monitors and DAFs; with *FATIGUE on an element set
+ *    (step 9) step 2's damage at every counted surface, from the counted rows alone;
  *  - ARRIVAL=POISSON: a sparse stream (step 5) is step 2's lorries alone, and a crossing of a
  *    dense one (step 6) in which lorries meet equals the *PASSAGE of its lorries together;
  *  - MODEL=WIM (steps 7, 8): recorded lorries as axle forces, alone and at their times, equal
@@ -337,6 +338,39 @@ END_TEST
  * row holds step 2's lorry row (ENVELOPE=NO there: its monitors' columns); in the dense
  * two-lane stream (step 6) the lorries meet, and the event equals the *PASSAGE of all its
  * lorries at their speeds and entry times in their lanes */
+/* ENVELOPE=NO with *FATIGUE on an element set (step 9): step 2's damage, cycles and hot spots at
+ * every counted surface and at the monitor; the damage map, no envelope */
+START_TEST(test_set_without_envelope)
+{
+  run_both();
+  static const char *const files[] = {"damage.csv", "fatigue.csv", "hotspots.csv"};
+  for (int i = 0; i < 3; i++) {
+    tu_csv a, b;
+    read_csv(stream_out, 2, files[i], &a);
+    read_csv(stream_out, 9, files[i], &b);
+    ck_assert_int_eq(a.nrows, b.nrows);
+    ck_assert_int_gt(a.nrows, 4);
+    double peak = 0.0;
+    for (int r = 0; r < a.nrows; r++) {
+      peak = fmax(peak, tu_csv_get(&a, r, "damage"));
+    }
+    ck_assert(peak > 0.0);
+    for (int r = 0; r < a.nrows; r++) {
+      ck_assert_int_eq((int)tu_csv_get(&b, r, "element"), (int)tu_csv_get(&a, r, "element"));
+      ck_assert_double_eq(tu_csv_get(&b, r, "cycles"), tu_csv_get(&a, r, "cycles"));
+      same(tu_csv_get(&b, r, "damage"), tu_csv_get(&a, r, "damage"), 1e-9, files[i], r);
+    }
+    tu_csv_free(&a);
+    tu_csv_free(&b);
+  }
+  char path[1400];
+  snprintf(path, sizeof path, "%s/step-9/damage.vtu", stream_out);
+  ck_assert_msg(access(path, F_OK) == 0, "no damage.vtu");
+  snprintf(path, sizeof path, "%s/step-9/envelope.vtu", stream_out);
+  ck_assert_msg(access(path, F_OK) != 0, "envelope.vtu written with ENVELOPE=NO");
+}
+END_TEST
+
 START_TEST(test_poisson)
 {
   run_both();
@@ -522,6 +556,7 @@ static Suite *traffic_suite(void)
   tcase_add_test(tc, test_stats_and_flm4);
   tcase_add_test(tc, test_monitors_only);
   tcase_add_test(tc, test_passage_monitors_only);
+  tcase_add_test(tc, test_set_without_envelope);
   tcase_add_test(tc, test_poisson);
   tcase_add_test(tc, test_wim);
   suite_add_tcase(s, tc);

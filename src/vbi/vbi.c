@@ -437,6 +437,10 @@ typedef struct vbi_work {
   double *F, *Ft, *rhs, *psiu, *phihq;   /* forces, their part beyond W, solve (nc) */
   double *H, *S, *G, *KG;                /* couplings and the contact system (nc x nc) */
   double *R;                             /* residual flexibility between contacts (nc x nc) */
+  double *Slu;                           /* the LU factors of the contact system (nc x nc) */
+  int lu_na, lu_ok;                      /* their size; 1: they hold the system of lu_act with
+                                            H zero (constant while no axle is on the span) */
+  int lu_act[GDR_VBI_MAXCONTACT];        /* the active set they were made for */
   double *st, *stk;                      /* station shapes, times curvature (ns x N) */
   int onspan[GDR_VBI_MAXCONTACT], incontact[GDR_VBI_MAXCONTACT], act[GDR_VBI_MAXCONTACT];
   int fixed[GDR_VBI_MAXCONTACT], age[GDR_VBI_MAXCONTACT], piv[GDR_VBI_MAXCONTACT];
@@ -507,7 +511,7 @@ static int setup_contacts(vbi_work *w)
 static int alloc_workspace(vbi_work *w)
 {
   const size_t N = (size_t)w->N, ny = (size_t)w->ny, nc = (size_t)w->nc, ns = (size_t)w->ns;
-  size_t nd = 13 * N + 6 * ny + (size_t)w->nai + 8 * nc * N + 10 * nc + 5 * nc * nc + 2 * ns * N;
+  size_t nd = 13 * N + 6 * ny + (size_t)w->nai + 8 * nc * N + 10 * nc + 6 * nc * nc + 2 * ns * N;
   w->blk = calloc(nd, sizeof(double));
   GDR_CHECK(w->blk, GDR_ERR_NOMEM, "VBI: no memory for the workspace");
   double *b = w->blk;
@@ -525,7 +529,7 @@ static int alloc_workspace(vbi_work *w)
   w->F = TAKE(nc), w->Ft = TAKE(nc), w->rhs = TAKE(nc), w->psiu = TAKE(nc);
   w->phihq = TAKE(nc);
   w->H = TAKE(nc * nc), w->S = TAKE(nc * nc), w->G = TAKE(nc * nc), w->KG = TAKE(nc * nc);
-  w->R = TAKE(nc * nc);
+  w->R = TAKE(nc * nc), w->Slu = TAKE(nc * nc);
   w->st = TAKE(ns * N), w->stk = TAKE(ns * N);
 #undef TAKE
   return 0;
@@ -1345,9 +1349,19 @@ static int step_contact_forces(vbi_work *w, double t, gdr_vbi_result *r)
     if (na == 1) {
       rhs[0] /= w->S[0];
     } else if (na > 1) {
-      GDR_CHECK(gdr_dense_lu(na, w->S, w->piv) >= 0, GDR_ERR_SINGULAR,
-                "VBI: singular contact system at t = %g s", t);
-      gdr_dense_lu_solve(na, w->S, w->piv, rhs);
+      /* the system is I + KG (constant) + H: with H zero and the same active set its factors
+       * are the last ones */
+      const int reuse = w->lu_ok && w->h_zero && na == w->lu_na &&
+                        memcmp(w->act, w->lu_act, sizeof(int) * (size_t)na) == 0;
+      if (!reuse) {
+        memcpy(w->Slu, w->S, sizeof(double) * (size_t)na * (size_t)na);
+        GDR_CHECK(gdr_dense_lu(na, w->Slu, w->piv) >= 0, GDR_ERR_SINGULAR,
+                  "VBI: singular contact system at t = %g s", t);
+        w->lu_ok = w->h_zero;
+        w->lu_na = na;
+        memcpy(w->lu_act, w->act, sizeof(int) * (size_t)na);
+      }
+      gdr_dense_lu_solve(na, w->Slu, w->piv, rhs);
     }
     for (int ia = 0; ia < na; ia++) {
       Ft[w->act[ia]] = rhs[ia];

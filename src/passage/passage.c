@@ -1088,6 +1088,8 @@ typedef struct tile_buf {
   double *omx, *omn;   /* live rows: the tile's extremes before the block [Pa] */
   double *ovmx, *ovmn; /* groups: the same for the squared von Mises stress [Pa^2] */
   int *start;          /* correction fields: the first run of each in the tile */
+  int *goff;           /* groups x 6: each component's live row in the tile (0 where dead) */
+  unsigned char *gon;  /* groups x 6: 1 where that row is live, 0 where its stress is zero */
   psg_fat_tile ft;     /* *FATIGUE with a set: the rows' rainflow counters */
 } tile_buf;
 
@@ -1098,6 +1100,8 @@ static void tile_buf_free(tile_buf *b)
   free(b->J2);
   free(b->old);
   free(b->start);
+  free(b->goff);
+  free(b->gon);
 }
 
 static int tile_buf_alloc(const work *w, tile_buf *b)
@@ -1108,7 +1112,9 @@ static int tile_buf_alloc(const work *w, tile_buf *b)
   b->J2 = malloc(sizeof(double) * (size_t)GB * PSG_TILE_STEPS);
   b->old = malloc(sizeof(double) * (size_t)(2 * RB + 2 * GB));
   b->start = malloc(sizeof(int) * ((size_t)w->cs.nf + 1));
-  GDR_CHECK(b->C && b->J2 && b->old && b->start, GDR_ERR_NOMEM,
+  b->goff = malloc(sizeof(int) * 6 * (size_t)GB);
+  b->gon = malloc(6 * (size_t)GB);
+  GDR_CHECK(b->C && b->J2 && b->old && b->start && b->goff && b->gon, GDR_ERR_NOMEM,
             "*PASSAGE: out of memory for a stress tile");
   b->omx = b->old;
   b->omn = b->old + RB;
@@ -1151,6 +1157,11 @@ static void tile_begin(const work *w, psg_result *r, int k0, tile_buf *b, tile *
   for (int f = 0; f < w->cs.nf; f++) {
     b->start[f] = psg_corr_first_run(&w->cs, f, t->l0);
   }
+  for (int i = 0; i < 6 * t->ng; i++) { /* the groups' components, gathered without a branch */
+    const int l = ms->live[6 * t->g0 + i];
+    b->goff[i] = l >= 0 ? l - t->l0 : 0;
+    b->gon[i] = l >= 0;
+  }
   memcpy(b->omx, t->mx, sizeof(double) * (size_t)t->rb);
   memcpy(b->omn, t->mn, sizeof(double) * (size_t)t->rb);
   memcpy(b->ovmx, t->vmx, sizeof(double) * (size_t)t->ng);
@@ -1161,11 +1172,13 @@ static void tile_begin(const work *w, psg_result *r, int k0, tile_buf *b, tile *
  * by value, the squared von Mises stress of each group into j2, element monitors and the frame's
  * stresses. */
 static void tile_step(const psg_spec *sp, const work *w, psg_result *r, const mon_map *mm,
-                      const int *frame_of, const tile *t, const int *start, long n, double *col,
+                      const int *frame_of, const tile *t, const tile_buf *b, long n, double *col,
                       double *j2)
 {
+  const int *start = b->start, *goff = b->goff;
+  const unsigned char *gon = b->gon;
   const gdr_modalstress *ms = w->ms;
-  int l0 = t->l0, rb = t->rb, ng = t->ng, g0 = t->g0;
+  int l0 = t->l0, rb = t->rb, ng = t->ng;
   if (sp->correction) {
     const int *ef = w->ce_f + (size_t)n * 2 * w->nc;
     const double *ec = w->ce_c + (size_t)n * 2 * w->nc;
@@ -1189,7 +1202,7 @@ static void tile_step(const psg_spec *sp, const work *w, psg_result *r, const mo
   for (int g = 0; g < ng; g++) {
     double s[6];
     for (int c = 0; c < 6; c++) {
-      s[c] = row_value(ms, col, l0, 6 * (g0 + g) + c);
+      s[c] = gon[6 * g + c] ? col[goff[6 * g + c]] : 0.0; /* a select: the load is always valid */
     }
     double a = s[0] - s[1], bb = s[1] - s[2], c = s[2] - s[0];
     double v = 0.5 * (a * a + bb * bb + c * c) + 3.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]);
@@ -1267,7 +1280,7 @@ static int tile_rows(const psg_spec *sp, work *w, psg_result *r, const mon_map *
                     w->Q + (size_t)(t0 * k) * M, k * M, 0.0, b.C, t.rb);
       }
       for (int c = 0; c < tb; c++) {
-        tile_step(sp, w, r, mm, frame_of, &t, b.start, (t0 + c) * k, b.C + (size_t)c * t.rb,
+        tile_step(sp, w, r, mm, frame_of, &t, &b, (t0 + c) * k, b.C + (size_t)c * t.rb,
                   b.J2 + (size_t)c * t.ng);
       }
       extreme_steps(b.C, t.rb, t0, tb, k, t.mx, b.omx, t.imx);

@@ -89,6 +89,12 @@ int gdr_laneload_create_paths(const gdr_model *model, int elset, int nlanes,
  * Returns 0, or -1 when it lies off the lane's samples (no load on the deck). */
 int gdr_laneload_locate_lane(const gdr_laneload *ll, int lane, double x, int *f, double *s);
 
+/* The same, first trying the interval *hint (from 0 within the lane) and the next one, as a
+ * vehicle moving along the lane finds its interval; *hint is set to the one found (keep it
+ * between calls, start it at 0). The interval and s are gdr_laneload_locate_lane's exactly. */
+int gdr_laneload_locate_lane_near(const gdr_laneload *ll, int lane, double x, int *hint, int *f,
+                                  double *s);
+
 /* Straight lanes: station interval of position x: i and s with x = (1 - s) xs[i] + s xs[i+1].
  * Returns 0, or -1 when x lies off the loaded length (no load on the deck). */
 int gdr_laneload_locate(const gdr_laneload *ll, double x, int *i, double *s);

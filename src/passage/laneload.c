@@ -362,6 +362,29 @@ int gdr_laneload_locate_lane(const gdr_laneload *ll, int lane, double x, int *f,
   return 0;
 }
 
+int gdr_laneload_locate_lane_near(const gdr_laneload *ll, int lane, double x, int *hint, int *f,
+                                  double *s)
+{
+  const double *p = ll->pos + ll->foff[lane];
+  const int n = ll->foff[lane + 1] - ll->foff[lane];
+  const double y = x + ll->org[lane];
+  /* the interval the bisection of gdr_laneload_locate_lane finds: p[lo] <= y < p[lo + 1], or
+   * the last one up to its end */
+  for (int lo = *hint; lo >= 0 && lo <= *hint + 1 && lo < n - 1; lo++) {
+    if (p[lo] <= y && (y < p[lo + 1] || (lo == n - 2 && y <= p[lo + 1]))) {
+      *hint = lo;
+      *f = ll->foff[lane] + lo;
+      *s = (y - p[lo]) / (p[lo + 1] - p[lo]);
+      return 0;
+    }
+  }
+  int rc = gdr_laneload_locate_lane(ll, lane, x, f, s);
+  if (rc == 0) {
+    *hint = *f - ll->foff[lane];
+  }
+  return rc;
+}
+
 void gdr_laneload_add(const gdr_laneload *ll, int lane, double x, double F, double *f)
 {
   int i;

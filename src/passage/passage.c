@@ -354,12 +354,14 @@ static double stencil_apply(const wheel_stencil *st, const double *u)
   return v;
 }
 
-/* the modes' downward displacement under an axle at x on loaded lane `lane` */
-static void lane_shape(const shell_basis *sb, int lane, double x, double *phi, double *dphi)
+/* the modes' downward displacement under an axle at x on loaded lane `lane` (*hint: where the
+ * lookup starts, gdr_laneload_locate_lane_near) */
+static void lane_shape(const shell_basis *sb, int lane, double x, int *hint, double *phi,
+                       double *dphi)
 {
   int N = sb->N, f;
   double s;
-  if (gdr_laneload_locate_lane(sb->ll, lane, x, &f, &s) < 0) {
+  if (gdr_laneload_locate_lane_near(sb->ll, lane, x, hint, &f, &s) < 0) {
     for (int j = 0; j < N; j++) {
       phi[j] = 0.0;
       dphi[j] = 0.0;
@@ -376,8 +378,8 @@ static void lane_shape(const shell_basis *sb, int lane, double x, double *phi, d
 
 void psg_shell_shape(void *ctx, int contact, double x, double *phi, double *dphi)
 {
-  const shell_basis *sb = ctx;
-  lane_shape(sb, sb->lane[contact], x, phi, dphi);
+  shell_basis *sb = ctx;
+  lane_shape(sb, sb->lane[contact], x, &sb->hint[contact], phi, dphi);
 }
 
 /* station index of x (nearest), -1 if none within tol */
@@ -627,12 +629,13 @@ static int residual_table(const work *w, shell_basis *sb)
 
 void psg_shell_flex(void *ctx, int nc, const double *x, const int *on, double *R)
 {
-  const shell_basis *sb = ctx;
+  shell_basis *sb = ctx;
   const int nf = sb->ll->nfield;
   int f[GDR_VBI_MAXCONTACT], ok[GDR_VBI_MAXCONTACT];
   double s[GDR_VBI_MAXCONTACT];
   for (int p = 0; p < nc; p++) {
-    ok[p] = on[p] && gdr_laneload_locate_lane(sb->ll, sb->lane[p], x[p], &f[p], &s[p]) == 0;
+    ok[p] = on[p] && gdr_laneload_locate_lane_near(sb->ll, sb->lane[p], x[p], &sb->hint[p], &f[p],
+                                                   &s[p]) == 0;
   }
   for (int p = 0; p < nc; p++) {
     for (int q = 0; q < nc; q++) {
@@ -682,7 +685,9 @@ static int vbi_on_shell(const psg_spec *sp, const gdr_modal_result *modes, doubl
   }
   double mid[GDR_BEAM_MAXMODES], dmid[GDR_BEAM_MAXMODES];
   /* the midspan of the first traffic line's lane, under both wheels of an axle */
-  lane_shape(sb, sp->lane_of[0], 0.5 * sp->lane[sp->lane_of[0]].length, mid, dmid);
+  int h = 0;
+  lane_shape(sb, sp->lane_of[0], 0.5 * sp->lane[sp->lane_of[0]].length, &h, mid, dmid);
+  memset(sb->hint, 0, sizeof sb->hint);
   GDR_CALL(run_vbi(sp, &vb, sb, mid, vr, &w->cap, t_vbi));
   return 0;
 }
@@ -1001,7 +1006,7 @@ static int load_histories(const psg_spec *sp, work *w)
   w->ce_cs = malloc(sizeof(double) * (size_t)nt * 2 * (size_t)nc);
   GDR_CHECK(w->P && w->Q && w->Ps && w->Qs && w->ce_n && w->ce_f && w->ce_c && w->ce_cs,
             GDR_ERR_NOMEM, "*PASSAGE: out of memory for %ld steps", nt);
-  int a = 0;
+  int a = 0, hint[GDR_VBI_MAXCONTACT] = {0};
   double wst[GDR_VBI_MAXCONTACT];
   for (int i = 0; i < sp->ntraffic; i++) {
     for (int k = 0; k < sp->veh[i].naxles; k++, a++) {
@@ -1018,7 +1023,7 @@ static int load_histories(const psg_spec *sp, work *w)
       int i;
       double s;
       double x = w->cap.x[cn * nc + a], F = w->cap.f[cn * nc + a];
-      if (gdr_laneload_locate_lane(w->ll, w->clane[a], x, &i, &s) < 0) {
+      if (gdr_laneload_locate_lane_near(w->ll, w->clane[a], x, &hint[a], &i, &s) < 0) {
         continue;
       }
       for (int side = 0; side < 2; side++) {

@@ -41,6 +41,7 @@ typedef struct shell_basis {
   double *tab;            /* nfield x N [-/sqrt(kg)] */
   wheel_stencil *st;      /* nfield: the wheels at each sample */
   int lane[GDR_VBI_MAXCONTACT];
+  int hint[GDR_VBI_MAXCONTACT]; /* each contact's last sample interval (the lookups' start) */
   /* residual flexibility (RESIDUAL=YES): T[f nfield + g] = the deflection under an axle at
    * sample f (its wheels' stencil) of correction field g, the unit load at sample g less what the
    * superposed modes carry of it [m/N]; NULL without */

@@ -882,56 +882,55 @@ static int correction_solve(const gdr_model *m, int step, const psg_spec *sp,
   return 0;
 }
 
-/* keep[l] = 1 for the live rows of the element surfaces whose histories are results in their own
- * right, stored whole in the correction fields whatever CORRECTION TOL says (a monitor's or a
- * counted detail's stress is then free of the threshold's error, which at a small component far
- * from the wheels reached a fifth of its peak): the element monitors' surfaces and the surfaces
- * *FATIGUE counts on its element set. */
-static void keep_rows(const gdr_model *m, const psg_spec *sp, const gdr_modalstress *ms,
-                      unsigned char *keep)
+/* full[r] = 1 for the rows of the element surfaces whose histories are results in their own
+ * right: every component of the element monitors' surfaces, and of the surfaces *FATIGUE counts
+ * on its element set every component (component_only = 0) or the counted one (1; every one for
+ * P1 and the signed von Mises stress). */
+static void result_rows(const gdr_model *m, const psg_spec *sp, const gdr_modalstress *ms,
+                        int component_only, unsigned char *full)
 {
   for (int k = 0; k < sp->nmon; k++) {
     const int row = psg_monitor_row(sp, ms, k);
     for (int c = 0; c < 6 && row >= 0; c++) {
-      int l = ms->live[row + c];
-      if (l >= 0) {
-        keep[l] = 1;
-      }
+      full[row + c] = 1;
     }
   }
   const psg_fatigue *fa = &sp->fat;
   for (int i = 0; fa->on && fa->elset >= 0 && i < m->elsets[fa->elset].n; i++) {
     const int b = ms->block[m->elsets[fa->elset].item[i]];
     for (int q = 0; q < GDR_MS_ROWS && b >= 0; q++) {
-      int l = (fa->surf_mask >> (q / 6)) & 1 ? ms->live[b * GDR_MS_ROWS + q] : -1;
-      if (l >= 0) {
-        keep[l] = 1;
-      }
+      const int counted = !component_only || fa->comp >= 6 || q % 6 == fa->comp;
+      full[b * GDR_MS_ROWS + q] |= (unsigned char)(((fa->surf_mask >> (q / 6)) & 1) && counted);
     }
   }
 }
 
-/* ENVELOPE=NO: the rows of the monitored element surfaces (every component) and, with *FATIGUE
- * on an element set, of its counted surfaces (the counted component, or every one for P1 and
- * the signed von Mises stress) stay live; the stresses of no other row are needed. */
+/* keep[l] = 1 for the live rows of result_rows' surfaces (every component), stored whole in the
+ * correction fields whatever CORRECTION TOL says (a monitor's or a counted detail's stress is
+ * then free of the threshold's error, which at a small component far from the wheels reached a
+ * fifth of its peak). */
+static int keep_rows(const gdr_model *m, const psg_spec *sp, const gdr_modalstress *ms,
+                     unsigned char *keep)
+{
+  unsigned char *full = calloc((size_t)ms->nrow + 1, 1);
+  GDR_CHECK(full, GDR_ERR_NOMEM, "*PASSAGE: out of memory");
+  result_rows(m, sp, ms, 0, full);
+  for (int r = 0; r < ms->nrow; r++) {
+    if (full[r] && ms->live[r] >= 0) {
+      keep[ms->live[r]] = 1;
+    }
+  }
+  free(full);
+  return 0;
+}
+
+/* ENVELOPE=NO: only the rows of result_rows (the counted component of *FATIGUE's surfaces) stay
+ * live; the stresses of no other row are needed. */
 static int restrict_rows(const gdr_model *m, const psg_spec *sp, gdr_modalstress *ms)
 {
   unsigned char *keep = calloc((size_t)ms->nrow + 1, 1);
   GDR_CHECK(keep, GDR_ERR_NOMEM, "*PASSAGE: out of memory");
-  for (int k = 0; k < sp->nmon; k++) {
-    const int row = psg_monitor_row(sp, ms, k);
-    for (int c = 0; c < 6 && row >= 0; c++) {
-      keep[row + c] = 1;
-    }
-  }
-  const psg_fatigue *fa = &sp->fat;
-  for (int i = 0; fa->on && fa->elset >= 0 && i < m->elsets[fa->elset].n; i++) {
-    const int b = ms->block[m->elsets[fa->elset].item[i]];
-    for (int q = 0; q < GDR_MS_ROWS && b >= 0; q++) {
-      const int counted = fa->comp >= 6 || q % 6 == fa->comp;
-      keep[b * GDR_MS_ROWS + q] |= (unsigned char)(((fa->surf_mask >> (q / 6)) & 1) && counted);
-    }
-  }
+  result_rows(m, sp, ms, 1, keep);
   int rc = gdr_modalstress_restrict(ms, keep);
   free(keep);
   return rc;
@@ -964,9 +963,11 @@ static int stress_fields_make(const gdr_model *m, const psg_spec *sp,
     double tc = gdr_timing_now();
     unsigned char *keep = calloc((size_t)nlive + 1, 1);
     GDR_CHECK(keep, GDR_ERR_NOMEM, "*PASSAGE: out of memory");
-    keep_rows(m, sp, w->ms, keep);
-    int rc = psg_corr_build(&w->cs, w->ms, w->Rd, w->nd, w->nfield, sp->corr_tol, keep,
-                            w->nthreads);
+    int rc = keep_rows(m, sp, w->ms, keep);
+    if (rc == 0) {
+      rc = psg_corr_build(&w->cs, w->ms, w->Rd, w->nd, w->nfield, sp->corr_tol, keep,
+                          w->nthreads);
+    }
     free(keep);
     GDR_CALL(rc);
     r->t_corr_stress = gdr_timing_now() - tc;

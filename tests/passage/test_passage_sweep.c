@@ -97,6 +97,37 @@ static void same(double a, double b, double scale, const char *what, int k)
                 "case %d, %s: sweep %.10g, alone %.10g", k + 1, what, a, b);
 }
 
+/* row k of a sweep.csv against step `step` of out run alone: its DAFs (daf.csv) and its 13
+ * extremes with their elements (extremes.csv) and, with surfaces, their surfaces; the number
+ * of DAFs */
+static int row_equals_step(const tu_csv *sw, int k, const char *out, int step, int surfaces)
+{
+  tu_csv daf, ex;
+  read_csv(out, step, "daf.csv", &daf);
+  read_csv(out, step, "extremes.csv", &ex);
+  for (int r = 0; r < daf.nrows; r++) {
+    char col[160];
+    snprintf(col, sizeof col, "daf_%s_%s", cell(&daf, r, "monitor"), cell(&daf, r, "quantity"));
+    same(tu_csv_get(sw, k, col), tu_csv_get(&daf, r, "daf"), 0.0, col, k);
+  }
+  ck_assert_int_eq(ex.nrows, 13);
+  for (int r = 0; r < ex.nrows; r++) {
+    char col[160];
+    snprintf(col, sizeof col, "%s_%s_pa", cell(&ex, r, "quantity"), cell(&ex, r, "kind"));
+    same(tu_csv_get(sw, k, col), tu_csv_get(&ex, r, "value_pa"), 0.0, col, k);
+    snprintf(col, sizeof col, "%s_%s_element", cell(&ex, r, "quantity"), cell(&ex, r, "kind"));
+    ck_assert_int_eq((int)tu_csv_get(sw, k, col), (int)tu_csv_get(&ex, r, "element"));
+    snprintf(col, sizeof col, "%s_%s_surface", cell(&ex, r, "quantity"), cell(&ex, r, "kind"));
+    ck_assert_msg(!surfaces || strcmp(cell(sw, k, col), cell(&ex, r, "surface")) == 0,
+                  "case %d, %s: sweep %s, alone %s", k + 1, col, cell(sw, k, col),
+                  cell(&ex, r, "surface"));
+  }
+  const int n = daf.nrows;
+  tu_csv_free(&daf);
+  tu_csv_free(&ex);
+  return n;
+}
+
 /* each case's row: the DAFs, extremes and sigma_x DAF of the case run alone */
 START_TEST(test_rows_equal_own_steps)
 {
@@ -115,29 +146,10 @@ START_TEST(test_rows_equal_own_steps)
     ck_assert_str_eq(cell(&sw, k, "road"), road);
     ck_assert_str_eq(cell(&sw, k, "lane"), lane);
     ck_assert_int_eq((int)tu_csv_get(&sw, k, "seed"), seed);
-    tu_csv daf, ex, sum;
-    read_csv(cases_out, k + 2, "daf.csv", &daf);
-    read_csv(cases_out, k + 2, "extremes.csv", &ex);
+    ck_assert_int_gt(row_equals_step(&sw, k, cases_out, k + 2, 1), 10);
+    tu_csv sum;
     read_csv(cases_out, k + 2, "summary.csv", &sum);
-    ck_assert_int_gt(daf.nrows, 10);
-    for (int r = 0; r < daf.nrows; r++) {
-      char col[160];
-      snprintf(col, sizeof col, "daf_%s_%s", cell(&daf, r, "monitor"), cell(&daf, r, "quantity"));
-      same(tu_csv_get(&sw, k, col), tu_csv_get(&daf, r, "daf"), 0.0, col, k);
-    }
-    ck_assert_int_eq(ex.nrows, 13);
-    for (int r = 0; r < ex.nrows; r++) {
-      char col[160];
-      snprintf(col, sizeof col, "%s_%s_pa", cell(&ex, r, "quantity"), cell(&ex, r, "kind"));
-      same(tu_csv_get(&sw, k, col), tu_csv_get(&ex, r, "value_pa"), 0.0, col, k);
-      snprintf(col, sizeof col, "%s_%s_element", cell(&ex, r, "quantity"), cell(&ex, r, "kind"));
-      ck_assert_int_eq((int)tu_csv_get(&sw, k, col), (int)tu_csv_get(&ex, r, "element"));
-      snprintf(col, sizeof col, "%s_%s_surface", cell(&ex, r, "quantity"), cell(&ex, r, "kind"));
-      ck_assert_str_eq(cell(&sw, k, col), cell(&ex, r, "surface"));
-    }
     same(tu_csv_get(&sw, k, "daf_sx_peak"), tu_csv_get(&sum, 0, "daf_sxx"), 0.0, "daf_sx_peak", k);
-    tu_csv_free(&daf);
-    tu_csv_free(&ex);
     tu_csv_free(&sum);
   }
   tu_csv_free(&sw);
@@ -381,24 +393,7 @@ START_TEST(test_vehicle_headway)
     ck_assert_str_eq(cell(&sw, k, "vehicle"), veh[k]);
     ck_assert_double_eq(tu_csv_get(&sw, k, "headway_m"), head[k]);
     ck_assert_int_eq((int)tu_csv_get(&sw, k, "group"), k + 1);
-    tu_csv daf, ex;
-    read_csv(o, k + 3, "daf.csv", &daf);
-    read_csv(o, k + 3, "extremes.csv", &ex);
-    for (int r = 0; r < daf.nrows; r++) {
-      char col[160];
-      snprintf(col, sizeof col, "daf_%s_%s", cell(&daf, r, "monitor"), cell(&daf, r, "quantity"));
-      same(tu_csv_get(&sw, k, col), tu_csv_get(&daf, r, "daf"), 0.0, col, k);
-    }
-    ck_assert_int_eq(ex.nrows, 13);
-    for (int r = 0; r < ex.nrows; r++) {
-      char col[160];
-      snprintf(col, sizeof col, "%s_%s_pa", cell(&ex, r, "quantity"), cell(&ex, r, "kind"));
-      same(tu_csv_get(&sw, k, col), tu_csv_get(&ex, r, "value_pa"), 0.0, col, k);
-      snprintf(col, sizeof col, "%s_%s_element", cell(&ex, r, "quantity"), cell(&ex, r, "kind"));
-      ck_assert_int_eq((int)tu_csv_get(&sw, k, col), (int)tu_csv_get(&ex, r, "element"));
-    }
-    tu_csv_free(&daf);
-    tu_csv_free(&ex);
+    row_equals_step(&sw, k, o, k + 3, 0);
   }
   tu_csv_free(&sw);
   char cmd[4096];

@@ -1,7 +1,9 @@
 /* testutil.c — shared helpers for girder's Check suites (see testutil.h). */
+#define _XOPEN_SOURCE 700 /* nftw */
 #include "testutil.h"
 
 #include <errno.h>
+#include <ftw.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -27,10 +29,16 @@ void *tu_keep(void *p)
   return p;
 }
 
+/* Every scratch directory of one test process lives under one root (made by tu_run_suites and
+ * inherited by the forked test cases), removed when every test passed, kept for a look when
+ * one failed or when GIRDER_KEEP_SCRATCH is set. */
+static char scratch_root[256];
+
 const char *tu_scratch_dir(const char *tag)
 {
-  char tmpl[256];
-  snprintf(tmpl, sizeof tmpl, "/tmp/girder-test-%s-XXXXXX", tag);
+  char tmpl[512];
+  snprintf(tmpl, sizeof tmpl, "%s/girder-test-%s-XXXXXX", scratch_root[0] ? scratch_root : "/tmp",
+           tag);
   char *d = mkdtemp(tmpl);
   ck_assert_msg(d != NULL, "mkdtemp failed: %s", strerror(errno));
   return tu_keep(strdup(d));
@@ -248,8 +256,22 @@ int tu_csv_find_row(const tu_csv *csv, double key)
 
 double tu_rel(double a, double b) { return fabs(a - b) / fabs(b); }
 
+static int rm_entry(const char *path, const struct stat *st, int flag, struct FTW *ftw)
+{
+  (void)st;
+  (void)flag;
+  (void)ftw;
+  return remove(path);
+}
+
 int tu_run_suites(Suite **suites)
 {
+  const char *tmp = getenv("TMPDIR");
+  snprintf(scratch_root, sizeof scratch_root, "%s/girder-tests-XXXXXX", tmp && *tmp ? tmp : "/tmp");
+  if (!mkdtemp(scratch_root)) {
+    fprintf(stderr, "cannot make a scratch root %s: %s\n", scratch_root, strerror(errno));
+    return EXIT_FAILURE;
+  }
   SRunner *sr = srunner_create(suites[0]);
   for (int i = 1; suites[i]; i++) {
     srunner_add_suite(sr, suites[i]);
@@ -257,5 +279,10 @@ int tu_run_suites(Suite **suites)
   srunner_run_all(sr, CK_NORMAL);
   int failed = srunner_ntests_failed(sr);
   srunner_free(sr);
+  if (failed == 0 && !getenv("GIRDER_KEEP_SCRATCH")) {
+    nftw(scratch_root, rm_entry, 16, FTW_DEPTH | FTW_PHYS);
+  } else {
+    fprintf(stderr, "scratch files kept in %s\n", scratch_root);
+  }
   return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -613,6 +613,9 @@ static void put_element(const box_build *b, gdr_model *model, int e, int n0, int
   el->node[1] = n1;
   el->node[2] = n2;
   el->node[3] = n3;
+  for (int k = 4; k < GDR_ELEM_MAXNODES; k++) {
+    el->node[k] = -1;
+  }
 }
 
 /* Elements of the walls: (i,a) (i+1,a) (i+1,b) (i,b), a → b along the wall's direction. */

@@ -13,7 +13,7 @@
 /* Shell properties of element e (section thickness, material, model controls). */
 void gdr_assembly_elem_props(const gdr_model *model, int e, gdr_shell_props *p);
 /* Coordinates of element e's nodes. */
-void gdr_assembly_elem_coords(const gdr_model *model, int e, double X[4][3]);
+void gdr_assembly_elem_coords(const gdr_model *model, int e, double X[][3]);
 
 /* Zero-valued matrix with the node-block pattern of the mesh. [out] *out owned. */
 int gdr_assembly_pattern(const gdr_model *model, gdr_csc **out);

@@ -19,12 +19,19 @@
 enum gdr_elem_type {
   GDR_ELEM_S4R = 0, /* 4-node shell, one-point integration + hourglass control */
   GDR_ELEM_S4 = 1,  /* 4-node shell, 2x2 integration, MITC4 shear, incompatible-mode membrane */
-  GDR_ELEM_S3 = 2   /* 3-node flat shell: DKT bending, ANDES membrane with drilling freedoms */
+  GDR_ELEM_S3 = 2,  /* 3-node flat shell: DKT bending, ANDES membrane with drilling freedoms */
+  GDR_ELEM_S8R = 3  /* 8-node curved shell, 2x2 (reduced) integration, transverse shear */
 };
-#define GDR_ELEM_NTYPES 3
+#define GDR_ELEM_NTYPES 4
+#define GDR_ELEM_MAXNODES 8 /* nodes of the largest shell element (S8R) */
 
-/* Nodes of a shell element of the given type: 3 for S3, 4 for S4R and S4. */
-static inline int gdr_elem_nnodes(int type) { return type == GDR_ELEM_S3 ? 3 : 4; }
+/* Nodes of a shell element of the given type: 3 for S3, 4 for S4R and S4, 8 for S8R. */
+static inline int gdr_elem_nnodes(int type)
+{
+  return type == GDR_ELEM_S3 ? 3 : type == GDR_ELEM_S8R ? 8 : 4;
+}
+/* Corner nodes (the first ones of node[]): 3 for S3, 4 for the quadrilaterals. */
+static inline int gdr_elem_ncorners(int type) { return type == GDR_ELEM_S3 ? 3 : 4; }
 
 typedef struct gdr_node {
   int id;      /* deck node id */
@@ -34,8 +41,9 @@ typedef struct gdr_node {
 typedef struct gdr_element {
   int id;       /* deck element id */
   int type;     /* enum gdr_elem_type */
-  int node[4];  /* indices into model->nodes (0-based), counter-clockwise about the normal;
-                   node[3] = -1 for S3 (gdr_elem_nnodes) */
+  int node[GDR_ELEM_MAXNODES]; /* indices into model->nodes (0-based): the corners
+                   counter-clockwise about the normal, then (S8R) the midside nodes of the edges
+                   1-2, 2-3, 3-4, 4-1; the unused ones -1 (gdr_elem_nnodes) */
   int section;  /* index into model->sections, -1 until assigned */
   int src_line; /* deck line that defined it (for messages) */
   int src_file; /* index into model->files */
@@ -339,8 +347,14 @@ int gdr_set_has(const gdr_set *s, int i);
 /* Material of an element through its section. */
 const gdr_material *gdr_model_elem_material(const gdr_model *model, int e);
 double gdr_model_elem_thickness(const gdr_model *model, int e);
-/* Area of element e [m^2]: the quadrilateral projected on the plane normal to its diagonals'
- * cross product, |d1 x d2| / 2 (the area the S4 kernels integrate over). */
+/* The 8-node serendipity functions at (xi, eta) in [-1, 1]^2 and their derivatives d/dxi,
+ * d/deta: node order corners (-1,-1), (1,-1), (1,1), (-1,1), then the midsides of edges 1-2,
+ * 2-3, 3-4, 4-1 (an S8R's geometry and interpolation). */
+void gdr_serendipity8(double xi, double eta, double N[8], double dN[8][2]);
+
+/* Area of element e [m^2]: a quad projected on the plane normal to its diagonals'
+ * cross product, |d1 x d2| / 2 (the area the S4 kernels integrate over); an S8R's curved
+ * surface by 3 x 3 Gauss points. */
 double gdr_model_elem_area(const gdr_model *model, int e);
 /* Non-structural mass per area of element e [kg/m^2] (0 without *NONSTRUCTURAL MASS). */
 double gdr_model_elem_nsm(const gdr_model *model, int e);

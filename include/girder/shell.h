@@ -33,7 +33,10 @@
 #ifndef GIRDER_SHELL_H
 #define GIRDER_SHELL_H
 
-#define GDR_SHELL_NDOF 24
+#include "girder/model.h"
+
+#define GDR_SHELL_NDOF 24     /* DOF of a 4-node shell (S4R, S4) */
+#define GDR_SHELL_MAXDOF 48   /* DOF of the largest shell element (S8R: 8 nodes x 6) */
 #define GDR_SHEAR_CORRECTION (5.0 / 6.0) /* Reissner-Mindlin shear correction factor [-] */
 
 typedef struct gdr_shell_props {
@@ -72,18 +75,29 @@ typedef struct gdr_shell_strain {
  * names no element: the caller adds which one). */
 int gdr_shell_geom_build(const double X[4][3], gdr_shell_geom *g);
 
-/* Element stiffness K (24 x 24, global frame). type = enum gdr_elem_type. For GDR_ELEM_S3
- * these entry points (stiffness, mass, area weights, stress) take the triangle's nodes in
- * X[0..2] and write its 18 x 18 matrices / 3 weights (shell3.h). */
-int gdr_shell_stiffness(int type, const double X[4][3], const gdr_shell_props *p, double *K);
+/* Element stiffness K (24 x 24, global frame). type = enum gdr_elem_type. The entry points
+ * below (stiffness, mass, area and pressure weights, stress) take every shell type, X holding
+ * gdr_elem_nnodes(type) rows: for GDR_ELEM_S3 the triangle's 18 x 18 matrices and 3 weights
+ * (shell3.h), for GDR_ELEM_S8R the 48 x 48 matrices and 8 weights (shell8.h). */
+int gdr_shell_stiffness(int type, const double X[][3], const gdr_shell_props *p, double *K);
 
 /* Element mass M (24 x 24, global frame): consistent (2x2 Gauss, translational rho t N N
  * and rotary rho t^3/12 N N for all three rotations) or lumped (row sums). */
-int gdr_shell_mass(int type, const double X[4][3], const gdr_shell_props *p, int lumped,
+int gdr_shell_mass(int type, const double X[][3], const gdr_shell_props *p, int lumped,
                    double *M);
 
-/* Nodal weights w_i = integral of N_i dA over the element [m^2] and the unit normal e3. */
-int gdr_shell_area_weights(int type, const double X[4][3], double w[4], double normal[3]);
+/* Nodal weights w_i = integral of N_i dA over the element [m^2] and the unit normal e3 of a
+ * flat element (S4R, S4, S3; GDR_ERR_ARG for an S8R). */
+int gdr_shell_area_weights(int type, const double X[][3], double w[4], double normal[3]);
+
+/* The same for every shell type, with the unit normal at each node (e3 of a flat element at
+ * every node; an S8R's nodal directors). */
+int gdr_shell_node_weights(int type, const double X[][3], double w[GDR_ELEM_MAXNODES],
+                           double normal[GDR_ELEM_MAXNODES][3]);
+
+/* Consistent nodal loads of a unit pressure along the surface normal [m^2]: W_i = integral
+ * N_i n dA (w_i e3 on a flat element). */
+int gdr_shell_pressure_weights(int type, const double X[][3], double Wp[GDR_ELEM_MAXNODES][3]);
 
 /* Centre strains of the element for global nodal displacements ue (24); S4R / S4 only. */
 int gdr_shell_strain_at_centre(int type, const double X[4][3], const double *ue,
@@ -93,7 +107,7 @@ int gdr_shell_strain_at_centre(int type, const double X[4][3], const double *ue,
  * (z = +t/2 along e3), mid and bottom; transverse shear appears at mid only, as the peak of
  * the parabolic distribution 1.5 q / t. Section forces in the element frame:
  * n11 n22 n12 [N/m], m11 m22 m12 [N m/m] (m = integral sigma z dz), q1 q2 [N/m]. */
-int gdr_shell_stress(int type, const double X[4][3], const gdr_shell_props *p,
+int gdr_shell_stress(int type, const double X[][3], const gdr_shell_props *p,
                      const double *ue, double stress[3][6], double section[8]);
 
 /* von Mises equivalent of a symmetric tensor (XX YY ZZ XY YZ XZ). */

@@ -27,6 +27,8 @@ enum gdr_vtu_format {
 
 #define GDR_VTK_QUAD 9     /* VTK_QUAD cell type */
 #define GDR_VTK_TRIANGLE 5 /* VTK_TRIANGLE cell type */
+#define GDR_VTK_QUADRATIC_QUAD 23 /* VTK_QUADRATIC_QUAD: corners, then the midside points of
+                                   * edges 0-1, 1-2, 2-3, 3-0 (an S8R's order) */
 
 /* Start a .vtu file of npoints points and ncells quads and triangles. [in] xyz: npoints x 3
  * coordinates [m]; conn4: ncells x 4 point indices (0-based, counter-clockwise; a triangle's
@@ -35,6 +37,11 @@ enum gdr_vtu_format {
  * Nothing is written until gdr_vtu_end. */
 int gdr_vtu_begin(const char *path, int npoints, const double *xyz, int ncells, const int *conn4,
                   gdr_vtu **w);
+/* The same with stride entries a cell (4 ... GDR_ELEM_MAXNODES): 3, 4 or 8 point indices, -1
+ * after them (gdr_element.node's layout with stride GDR_ELEM_MAXNODES); 8 points make a
+ * quadratic quad. */
+int gdr_vtu_begin_cells(const char *path, int npoints, const double *xyz, int ncells,
+                        const int *conn, int stride, gdr_vtu **w);
 
 /* Output encoding, default GDR_VTU_BINARY. */
 int gdr_vtu_set_format(gdr_vtu *w, int format);
@@ -77,6 +84,9 @@ size_t gdr_vtu_base64_encode(const void *in, size_t n, char *out);
 /* Start a .vtu of the model's mesh (points = nodes, quads = elements); the caller adds point
  * and cell data and ends it. [out] *w owned. */
 int gdr_vtu_begin_model(const char *path, const gdr_model *model, gdr_vtu **w);
+/* The cell of an element for gdr_vtu_begin_cells (stride GDR_ELEM_MAXNODES): its nodes, -1
+ * after them. */
+void gdr_vtu_elem_cell(const gdr_element *el, int cell[GDR_ELEM_MAXNODES]);
 
 /* The deck ids of the model's nodes (point data node_id) and elements (cell data element_id). */
 int gdr_vtu_model_ids(gdr_vtu *w, const gdr_model *m);

@@ -1,4 +1,4 @@
-/* modalstress.c — per-element stress operators B_e (18 x 24) from gdr_shell_stress on unit
+/* modalstress.c — per-element stress operators B_e (18 x 24, 18 x 48 with S8R) from gdr_shell_stress on unit
  * displacements, and the stresses of many fields as one small dgemm per element (the
  * "modal stress" approach of mode superposition: Clough & Penzien, Dynamics of Structures,
  * ch. 12; sigma = sum_j q_j sigma_j with sigma_j computed once). */
@@ -50,13 +50,14 @@ static int cmp_keyed(const void *a, const void *b)
 static int build_block(const gdr_model *model, gdr_modalstress *ms, int k, int e)
 {
   const gdr_element *el = &model->elems[e];
-  double X[4][3], ue[GDR_SHELL_NDOF], st[3][6], sec[8];
+  const int NC = ms->ncol;
+  double X[GDR_ELEM_MAXNODES][3], ue[GDR_SHELL_MAXDOF], st[3][6], sec[8];
   gdr_shell_props p;
   gdr_assembly_elem_coords(model, e, X);
   gdr_assembly_elem_props(model, e, &p);
-  double Bf[GDR_MS_ROWS * GDR_SHELL_NDOF]; /* all 18 rows, column-major */
+  double Bf[GDR_MS_ROWS * GDR_SHELL_MAXDOF]; /* all 18 rows, column-major */
   memset(ue, 0, sizeof ue);
-  for (int d = 0; d < GDR_SHELL_NDOF; d++) {
+  for (int d = 0; d < NC; d++) {
     ue[d] = 1.0;
     int rc = gdr_shell_stress(el->type, X, &p, ue, st, sec);
     ue[d] = 0.0;
@@ -68,15 +69,16 @@ static int build_block(const gdr_model *model, gdr_modalstress *ms, int k, int e
     for (int s = 0; s < 3; s++) {
       memcpy(Bf + (size_t)d * GDR_MS_ROWS + 6 * s, st[s], 6 * sizeof(double));
     }
-    /* an S3's fourth node's columns are zero: they gather its first node's DOFs */
+    /* the columns past an element's nodes (an S3's fourth, a 4-node element's fifth to eighth
+     * in a model with S8R) are zero: they gather its first node's DOFs */
     int a = d / 6 < gdr_elem_nnodes(el->type) ? d / 6 : 0;
-    ms->dofs[(size_t)k * GDR_SHELL_NDOF + d] = 6 * el->node[a] + d % 6;
+    ms->dofs[(size_t)k * NC + d] = 6 * el->node[a] + d % 6;
   }
   ms->eoff[k] = ms->nlive;
   int nl = 0, rows[GDR_MS_ROWS];
   for (int i = 0; i < GDR_MS_ROWS; i++) {
     int any = 0;
-    for (int d = 0; d < GDR_SHELL_NDOF && !any; d++) {
+    for (int d = 0; d < NC && !any; d++) {
       any = Bf[(size_t)d * GDR_MS_ROWS + i] != 0.0;
     }
     ms->live[(size_t)k * GDR_MS_ROWS + i] = any ? ms->nlive + nl : -1;
@@ -85,8 +87,8 @@ static int build_block(const gdr_model *model, gdr_modalstress *ms, int k, int e
       rows[nl++] = i;
     }
   }
-  double *Be = ms->B + (size_t)ms->nlive * GDR_SHELL_NDOF;
-  for (int d = 0; d < GDR_SHELL_NDOF; d++) {
+  double *Be = ms->B + (size_t)ms->nlive * NC;
+  for (int d = 0; d < NC; d++) {
     for (int i = 0; i < nl; i++) {
       Be[(size_t)d * nl + i] = Bf[(size_t)d * GDR_MS_ROWS + rows[i]];
     }
@@ -97,10 +99,11 @@ static int build_block(const gdr_model *model, gdr_modalstress *ms, int k, int e
 
 int gdr_modalstress_restrict(gdr_modalstress *ms, const unsigned char *keep)
 {
+  const int NC = ms->ncol;
   int nlive = 0;
   for (int k = 0; k < ms->nelems; k++) {
     const int l0 = ms->eoff[k], nl = ms->eoff[k + 1] - l0;
-    const double *Bo = ms->B + (size_t)l0 * GDR_SHELL_NDOF; /* the block's rows before */
+    const double *Bo = ms->B + (size_t)l0 * NC; /* the block's rows before */
     int rows[GDR_MS_ROWS], nk = 0;
     for (int i = 0; i < GDR_MS_ROWS; i++) {
       const int r = k * GDR_MS_ROWS + i, l = ms->live[r];
@@ -110,8 +113,8 @@ int gdr_modalstress_restrict(gdr_modalstress *ms, const unsigned char *keep)
     }
     /* in place: the block moves down to nlive (<= l0) and shrinks; its rows are read before
      * they are overwritten, d by d, since nlive + d nk + i <= l0 + d nl + rows[i] */
-    double *Bn = ms->B + (size_t)nlive * GDR_SHELL_NDOF;
-    for (int d = 0; d < GDR_SHELL_NDOF; d++) {
+    double *Bn = ms->B + (size_t)nlive * NC;
+    for (int d = 0; d < NC; d++) {
       for (int i = 0; i < nk; i++) {
         Bn[(size_t)d * nk + i] = Bo[(size_t)d * nl + rows[i]];
       }
@@ -144,11 +147,18 @@ int gdr_modalstress_create(const gdr_model *model, gdr_modalstress **out)
   GDR_CHECK_GOTO(rc, fail, ms && kx, GDR_ERR_NOMEM, "stress fields: out of memory");
   ms->nelems = ne;
   ms->nrow = GDR_MS_ROWS * ne;
+  ms->ncol = GDR_SHELL_NDOF;
+  for (int e = 0; e < ne; e++) {
+    if (model->elems[e].type == GDR_ELEM_S8R) {
+      ms->ncol = GDR_SHELL_MAXDOF;
+    }
+  }
+  const int NC = ms->ncol;
   ms->order = malloc(sizeof(int) * (size_t)ne);
   ms->block = malloc(sizeof(int) * (size_t)ne);
   ms->xc = malloc(sizeof(double) * (size_t)ne);
-  ms->B = gdr_mem_alloc(sizeof(double) * (size_t)ne * GDR_MS_ROWS * GDR_SHELL_NDOF);
-  ms->dofs = malloc(sizeof(int) * (size_t)ne * GDR_SHELL_NDOF);
+  ms->B = gdr_mem_alloc(sizeof(double) * (size_t)ne * GDR_MS_ROWS * NC);
+  ms->dofs = malloc(sizeof(int) * (size_t)ne * NC);
   ms->live = malloc(sizeof(int) * (size_t)ms->nrow);
   ms->full = malloc(sizeof(int) * (size_t)ms->nrow);
   ms->eoff = malloc(sizeof(int) * ((size_t)ne + 1));
@@ -158,10 +168,10 @@ int gdr_modalstress_create(const gdr_model *model, gdr_modalstress **out)
                  GDR_ERR_NOMEM, "stress fields: out of memory for %d elements", ne);
   for (int e = 0; e < ne; e++) {
     const gdr_element *el = &model->elems[e];
-    const int nn = gdr_elem_nnodes(el->type);
+    const int nc = gdr_elem_ncorners(el->type);
     double x = 0.0;
-    for (int a = 0; a < nn; a++) {
-      x += (nn == 4 ? 0.25 : 1.0 / 3.0) * model->nodes[el->node[a]].x[0];
+    for (int a = 0; a < nc; a++) { /* the corners' mean (an S8R's midside nodes left out) */
+      x += (nc == 4 ? 0.25 : 1.0 / 3.0) * model->nodes[el->node[a]].x[0];
     }
     kx[e] = (keyed){x, e};
   }
@@ -188,27 +198,28 @@ fail:
 static void apply_elem(const gdr_modalstress *ms, int k, int nf, const double *U, size_t ldu,
                        int rowmajor, double *S, size_t lds, double *work)
 {
-  const int *dof = ms->dofs + (size_t)k * GDR_SHELL_NDOF;
+  const int NC = ms->ncol;
+  const int *dof = ms->dofs + (size_t)k * NC;
   if (rowmajor) {
-    for (int d = 0; d < GDR_SHELL_NDOF; d++) {
+    for (int d = 0; d < NC; d++) {
       const double *u = U + (size_t)dof[d] * (size_t)nf;
       for (int f = 0; f < nf; f++) {
-        work[(size_t)f * GDR_SHELL_NDOF + d] = u[f];
+        work[(size_t)f * NC + d] = u[f];
       }
     }
   } else {
     for (int f = 0; f < nf; f++) {
       const double *u = U + (size_t)f * ldu;
-      double *w = work + (size_t)f * GDR_SHELL_NDOF;
-      for (int d = 0; d < GDR_SHELL_NDOF; d++) {
+      double *w = work + (size_t)f * NC;
+      for (int d = 0; d < NC; d++) {
         w[d] = u[dof[d]];
       }
     }
   }
   int nl = ms->eoff[k + 1] - ms->eoff[k];
   if (nl > 0) {
-    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, nl, nf, GDR_SHELL_NDOF, 1.0,
-                ms->B + (size_t)ms->eoff[k] * GDR_SHELL_NDOF, nl, work, GDR_SHELL_NDOF, 0.0, S,
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, nl, nf, NC, 1.0,
+                ms->B + (size_t)ms->eoff[k] * NC, nl, work, NC, 0.0, S,
                 (int)lds);
   }
 }
@@ -216,7 +227,7 @@ static void apply_elem(const gdr_modalstress *ms, int k, int nf, const double *U
 void gdr_modalstress_apply(const gdr_modalstress *ms, int nf, const double *U, size_t ldu,
                            double *S, size_t lds, double *work)
 {
-  double *sl = work + (size_t)GDR_SHELL_NDOF * nf; /* the element's live rows */
+  double *sl = work + (size_t)ms->ncol * nf; /* the element's live rows */
   for (int k = 0; k < ms->nelems; k++) {
     apply_elem(ms, k, nf, U, ldu, 0, sl, GDR_MS_ROWS, work);
     const int *live = ms->live + (size_t)k * GDR_MS_ROWS;

@@ -18,7 +18,7 @@ int gdr_static_stresses(const gdr_model *model, const double *u, double *stress,
                         double *section)
 {
   for (int e = 0; e < model->nelems; e++) {
-    double X[4][3], ue[24], st[3][6], sec[8];
+    double X[GDR_ELEM_MAXNODES][3], ue[GDR_SHELL_MAXDOF], st[3][6], sec[8];
     gdr_shell_props p;
     gdr_assembly_elem_coords(model, e, X);
     gdr_assembly_elem_props(model, e, &p);

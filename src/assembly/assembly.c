@@ -31,7 +31,7 @@ void gdr_assembly_elem_props(const gdr_model *model, int e, gdr_shell_props *p)
   p->straight = model->elems[e].type == GDR_ELEM_S3 ? model->elems[e].straight : 0u;
 }
 
-void gdr_assembly_elem_coords(const gdr_model *model, int e, double X[4][3])
+void gdr_assembly_elem_coords(const gdr_model *model, int e, double X[][3])
 {
   int nn = gdr_elem_nnodes(model->elems[e].type);
   for (int k = 0; k < nn; k++) {
@@ -43,6 +43,7 @@ void gdr_assembly_elem_coords(const gdr_model *model, int e, double X[4][3])
   if (nn == 3) { /* an S3: the unused row repeats node 1 (no offset of its own) */
     memcpy(X[3], X[0], sizeof X[3]);
   }
+  /* X has at least 4 rows (every caller's array holds GDR_ELEM_MAXNODES) */
 }
 
 static int cmp_int(const void *a, const void *b)
@@ -52,11 +53,12 @@ static int cmp_int(const void *a, const void *b)
 }
 
 /* The nodes of element k of the combined list: the shells, then the discrete elements. */
-static int elem_nodes(const gdr_model *model, int k, int v[4])
+static int elem_nodes(const gdr_model *model, int k, int v[GDR_ELEM_MAXNODES])
 {
   if (k < model->nelems) {
-    memcpy(v, model->elems[k].node, sizeof(int) * 4);
-    return gdr_elem_nnodes(model->elems[k].type);
+    int nn = gdr_elem_nnodes(model->elems[k].type);
+    memcpy(v, model->elems[k].node, sizeof(int) * (size_t)nn);
+    return nn;
   }
   const gdr_discrete *d = &model->discrete[k - model->nelems];
   v[0] = d->node[0];
@@ -72,7 +74,7 @@ static int upper_adjacency(const gdr_model *model, int **adj_ptr_out, int **adj_
   int *cnt = calloc((size_t)nn + 1, sizeof(int));
   GDR_CHECK(cnt, GDR_ERR_NOMEM, "out of memory for the mesh graph");
   for (int e = 0; e < ne; e++) {
-    int v[4], nen = elem_nodes(model, e, v);
+    int v[GDR_ELEM_MAXNODES], nen = elem_nodes(model, e, v);
     for (int a = 0; a < nen; a++) {
       for (int b = 0; b < nen; b++) {
         if (v[a] <= v[b]) {
@@ -94,7 +96,7 @@ static int upper_adjacency(const gdr_model *model, int **adj_ptr_out, int **adj_
   }
   memcpy(fill, cnt, sizeof(int) * (size_t)nn);
   for (int e = 0; e < ne; e++) {
-    int v[4], nen = elem_nodes(model, e, v);
+    int v[GDR_ELEM_MAXNODES], nen = elem_nodes(model, e, v);
     for (int a = 0; a < nen; a++) {
       for (int b = 0; b < nen; b++) {
         if (v[a] <= v[b]) {
@@ -395,14 +397,19 @@ static void translation_products(const layout *L, const int *node, int nen, cons
 #define GDR_ASM_COPY_PROBE 4
 #define GDR_ASM_COPY_ULPS 64.0
 #define GDR_ASM_COPY_CELL 4096.0
-#define CACHE_KEY 10 /* the node offsets X_k - X_0 (9) and the element's non-structural mass */
+/* the node offsets X_k - X_0 (3 (GDR_ELEM_MAXNODES - 1): 9 used by a 4-node element, 21 by an
+ * S8R, whose midside nodes place its curved edges) and the element's non-structural mass */
+#define CACHE_NOFF (3 * (GDR_ELEM_MAXNODES - 1))
+#define CACHE_KEY (CACHE_NOFF + 1)
 
 typedef struct elem_cache {
   double tol, cell;
+  size_t nk;   /* entries of a slot's matrix: the largest element's (24^2, 48^2 with S8R) */
   int *tag;    /* per slot: 1 + type + 2 section (S4R, S4), -(1 + straight + 8 section) (S3:
-                  its straight edges change its matrix), 0 = empty */
+                  its straight edges change its matrix), -(1 + 8 (nsections + section)) (S8R),
+                  0 = empty */
   int *pos;    /* per slot: its matrix in mat */
-  double *off; /* per slot: the 9 offsets and the non-structural mass */
+  double *off; /* per slot: the offsets and the non-structural mass */
   /* Matrices in the order the slots are first taken, so that only as many pages are touched
    * as there are distinct elements (box40: 24, 110 kB of 2.4 MB), on 4 kB pages. */
   double *mat;
@@ -430,6 +437,12 @@ static int cache_create(const gdr_model *model, elem_cache *c)
   c->tol = GDR_ASM_COPY_ULPS * DBL_EPSILON * (ext > 0.0 ? ext : 1.0);
   c->cell = GDR_ASM_COPY_CELL * c->tol;
   size_t ns = GDR_ASM_COPY_SLOTS, nk = GDR_SHELL_NDOF * GDR_SHELL_NDOF;
+  for (int e = 0; e < model->nelems; e++) {
+    if (model->elems[e].type == GDR_ELEM_S8R) {
+      nk = GDR_SHELL_MAXDOF * GDR_SHELL_MAXDOF;
+    }
+  }
+  c->nk = nk;
   c->tag = calloc(ns, sizeof *c->tag);
   c->pos = malloc(ns * sizeof *c->pos);
   c->off = malloc(ns * CACHE_KEY * sizeof *c->off);
@@ -443,18 +456,20 @@ static int cache_create(const gdr_model *model, elem_cache *c)
 
 /* The matrix of element e when a translated copy is cached ([out] *hit = 1), else the slot to
  * compute it into (*hit = 0; its tag and offsets already set). */
-static double *cache_find(elem_cache *c, const gdr_model *model, int e, const double X[4][3],
+static double *cache_find(elem_cache *c, const gdr_model *model, int e, const double X[][3],
                           int *hit)
 {
-  double off[CACHE_KEY];
+  double off[CACHE_KEY] = {0};
   const gdr_element *el = &model->elems[e];
   /* S4R / S4 tags as they always were (the slots, so which copies match, stay the same); an
    * S3's straight edges (gdr_element.straight) change its stiffness: part of its tag */
-  int tag = el->type == GDR_ELEM_S3 ? -(1 + el->straight + 8 * el->section)
-                                     : 1 + el->type + 2 * el->section;
-  off[9] = gdr_model_elem_nsm(model, e); /* matched exactly: it scales the mass */
+  int tag = el->type == GDR_ELEM_S3    ? -(1 + el->straight + 8 * el->section)
+            : el->type == GDR_ELEM_S8R ? -(1 + 8 * (model->nsections + el->section))
+                                       : 1 + el->type + 2 * el->section;
+  const int nv = el->type == GDR_ELEM_S8R ? 7 : 3; /* the offsets of nodes 2 ... */
+  off[CACHE_NOFF] = gdr_model_elem_nsm(model, e); /* matched exactly: it scales the mass */
   uint64_t h = (uint64_t)tag * 0x9E3779B97F4A7C15ULL;
-  for (int k = 0; k < 3; k++) {
+  for (int k = 0; k < nv; k++) {
     for (int d = 0; d < 3; d++) {
       off[3 * k + d] = X[k + 1][d] - X[0][d];
       int64_t q = (int64_t)floor(off[3 * k + d] / c->cell);
@@ -464,7 +479,7 @@ static double *cache_find(elem_cache *c, const gdr_model *model, int e, const do
   h ^= h >> 29;
   h *= 0xBF58476D1CE4E5B9ULL;
   h ^= h >> 32;
-  size_t mask = GDR_ASM_COPY_SLOTS - 1, nk = GDR_SHELL_NDOF * GDR_SHELL_NDOF;
+  size_t mask = GDR_ASM_COPY_SLOTS - 1, nk = c->nk;
   size_t s0 = (size_t)h & mask, empty = SIZE_MAX;
   for (size_t t = 0; t < GDR_ASM_COPY_PROBE; t++) {
     size_t s = (s0 + t) & mask;
@@ -478,8 +493,8 @@ static double *cache_find(elem_cache *c, const gdr_model *model, int e, const do
       continue;
     }
     const double *o = c->off + CACHE_KEY * s;
-    int same = o[9] == off[9];
-    for (int k = 0; k < 9 && same; k++) {
+    int same = o[CACHE_NOFF] == off[CACHE_NOFF];
+    for (int k = 0; k < 3 * nv && same; k++) {
       same = fabs(o[k] - off[k]) <= c->tol;
     }
     if (same) {
@@ -600,9 +615,9 @@ static int assemble(const gdr_model *model, const layout *L, int what, int lumpe
   if (reuse) {
     GDR_CALL(cache_create(model, &cache));
   }
-  double Kbuf[GDR_SHELL_NDOF * GDR_SHELL_NDOF];
+  double Kbuf[GDR_SHELL_MAXDOF * GDR_SHELL_MAXDOF];
   for (int e = 0; e < model->nelems; e++) {
-    double X[4][3];
+    double X[GDR_ELEM_MAXNODES][3];
     gdr_shell_props p;
     gdr_assembly_elem_coords(model, e, X);
     int hit = 0;

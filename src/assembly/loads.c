@@ -22,33 +22,37 @@ int gdr_loads_assemble(const gdr_model *model, const gdr_step *step, double *f)
   for (int k = 0; k < step->ndload; k++) {
     const gdr_dload *d = &step->dload[k];
     int e = d->element;
-    double X[4][3], w[4], n[3];
+    double X[GDR_ELEM_MAXNODES][3], w[GDR_ELEM_MAXNODES], n[GDR_ELEM_MAXNODES][3];
+    double W[GDR_ELEM_MAXNODES][3]; /* a curved element's pressure: integral N_i n dA */
+    const int type = model->elems[e].type, nn = gdr_elem_nnodes(type);
+    const int curved = type == GDR_ELEM_S8R && d->kind == GDR_DLOAD_P;
     gdr_assembly_elem_coords(model, e, X);
     char where[600];
-    GDR_CALL_MSG(gdr_shell_area_weights(model->elems[e].type, X, w, n), "element %d (%s)",
-                 model->elems[e].id,
-                 gdr_model_elem_where(model, e, where, sizeof where));
-    double v[3], z0 = 0.0;
-    if (d->kind == GDR_DLOAD_P) {
-      for (int a = 0; a < 3; a++) {
-        v[a] = -d->value * n[a];
-      }
-    } else {
-      gdr_shell_props p;
-      gdr_assembly_elem_props(model, e, &p);
-      z0 = -p.offset * p.t;
-      for (int a = 0; a < 3; a++) {
-        v[a] = p.rho * p.t * d->value * d->dir[a];
-      }
+    int rc = gdr_shell_node_weights(type, X, w, n);
+    if (rc == 0 && curved) {
+      rc = gdr_shell_pressure_weights(type, X, W);
     }
-    for (int i = 0; i < gdr_elem_nnodes(model->elems[e].type); i++) {
+    GDR_CALL_MSG(rc, "element %d (%s)", model->elems[e].id,
+                 gdr_model_elem_where(model, e, where, sizeof where));
+    double z0 = 0.0;
+    gdr_shell_props p;
+    gdr_assembly_elem_props(model, e, &p);
+    if (d->kind != GDR_DLOAD_P) {
+      z0 = -p.offset * p.t;
+    }
+    for (int i = 0; i < nn; i++) {
       size_t g = 6 * (size_t)model->elems[e].node[i];
-      double F[3] = {v[0] * w[i], v[1] * w[i], v[2] * w[i]};
+      double F[3];
+      for (int a = 0; a < 3; a++) { /* a pressure pushes against the normal */
+        F[a] = curved                    ? -d->value * W[i][a]
+               : d->kind == GDR_DLOAD_P ? -d->value * n[i][a] * w[i]
+                                        : p.rho * p.t * d->value * d->dir[a] * w[i];
+      }
       for (int a = 0; a < 3; a++) {
         f[g + (size_t)a] += F[a];
       }
       if (z0 != 0.0) {
-        double arm[3] = {z0 * n[0], z0 * n[1], z0 * n[2]}, mo[3];
+        double arm[3] = {z0 * n[i][0], z0 * n[i][1], z0 * n[i][2]}, mo[3];
         gdr_cross3(arm, F, mo);
         for (int a = 0; a < 3; a++) {
           f[g + 3 + (size_t)a] += mo[a];

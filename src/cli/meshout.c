@@ -16,7 +16,7 @@
 
 #define GDR_MESHOUT_PER_LINE 10 /* ids per *NSET / *ELSET data line (ccx allows 16) */
 
-static const char *const type_name[GDR_ELEM_NTYPES] = {"S4R", "S4", "S3"};
+static const char *const type_name[GDR_ELEM_NTYPES] = {"S4R", "S4", "S3", "S8R"};
 
 typedef struct mo {
   gdr_file of;

@@ -545,7 +545,7 @@ static int rd_element(rd *r, const gdr_deck_card *c)
 {
   gdr_param_value v[RD_MAXVALS];
   GDR_CALL(rd_params_values(r, c, v));
-  int etype = rd_value(c, v, "TYPE")->integer; /* S4R, S4, S3, then the discrete types */
+  int etype = rd_value(c, v, "TYPE")->integer; /* S4R, S4, S3, S8R, then the discrete types */
   if (etype >= GDR_ELEM_NTYPES) {
     const gdr_param_value *es = rd_value(c, v, "ELSET");
     return rd_discrete_elements(r, c, etype - GDR_ELEM_NTYPES, es->given ? es->text : NULL);
@@ -563,7 +563,7 @@ static int rd_element(rd *r, const gdr_deck_card *c)
   GDR_CALL(grow((void **)&m->elems, &r->elem_cap, m->nelems + c->ndata, sizeof *m->elems));
   for (int i = 0; i < c->ndata; i++) {
     const gdr_deck_line *dl = &c->data[i];
-    gdr_element e;
+    gdr_element e = {0};
     GDR_CALL(gdr_deck_field_int(r->deck, c, dl, 0, &e.id));
     if (e.id <= 0) {
       return line_err(r, c, dl, "field 1: expected a positive element id, got %d", e.id);
@@ -573,7 +573,9 @@ static int rd_element(rd *r, const gdr_deck_card *c)
       return line_err(r, c, dl, "element %d: expected %d nodes (id, n1, ..., n%d), got %d", e.id,
                       nn, nn, dl->nfields - 1);
     }
-    e.node[3] = -1;
+    for (int k = 0; k < GDR_ELEM_MAXNODES; k++) {
+      e.node[k] = -1;
+    }
     for (int k = 0; k < nn; k++) {
       int nid = 0;
       GDR_CALL(gdr_deck_field_int(r->deck, c, dl, k + 1, &nid));
@@ -2316,12 +2318,44 @@ static int check_triangle(rd *r, const gdr_element *e)
   return 0;
 }
 
+/* An S8R's midside nodes: each must lie near the middle of its edge, its projection on the
+ * corners' chord within the middle half (beyond a quarter the isoparametric map folds at the
+ * corner) and off the chord by less than the chord (a curved edge, not a fold). */
+static int check_midside(rd *r, const gdr_element *e)
+{
+  const gdr_model *m = r->m;
+  for (int k = 0; k < 4; k++) {
+    const double *a = m->nodes[e->node[k]].x, *b = m->nodes[e->node[(k + 1) % 4]].x;
+    const double *c = m->nodes[e->node[4 + k]].x;
+    double ab[3], ac[3];
+    gdr_sub3(b, a, ab);
+    gdr_sub3(c, a, ac);
+    double l2 = gdr_dot3(ab, ab), t = gdr_dot3(ac, ab) / l2;
+    double off[3] = {ac[0] - t * ab[0], ac[1] - t * ab[1], ac[2] - t * ab[2]};
+    double h = sqrt(gdr_dot3(off, off) / l2);
+    if (!(t > 0.25 && t < 0.75) || !(h < 1.0)) {
+      return gdr_deck_error(r->deck, e->src_file, e->src_line, "ELEMENT",
+                            "element %d: midside node %d is not near the middle of the edge from "
+                            "node %d to node %d (at %.3g of its length, %.3g of it off the line; "
+                            "expected 0.25 ... 0.75 along it: nodes 5-8 are the midside nodes of "
+                            "edges 1-2, 2-3, 3-4, 4-1)",
+                            e->id, m->nodes[e->node[4 + k]].id, m->nodes[e->node[k]].id,
+                            m->nodes[e->node[(k + 1) % 4]].id, t, h);
+    }
+  }
+  return 0;
+}
+
 /* Geometry of one quad: zero area, coincident nodes and concave corners are errors (the
- * element has no valid isoparametric map); warping, extreme angles and aspect are warnings. */
+ * element has no valid isoparametric map); warping, extreme angles and aspect are warnings.
+ * An S8R: its corners' quad, and its midside nodes; a curved S8R is not warped. */
 static int check_element(rd *r, const gdr_element *e)
 {
   if (e->type == GDR_ELEM_S3) {
     return check_triangle(r, e);
+  }
+  if (e->type == GDR_ELEM_S8R) {
+    GDR_CALL(check_midside(r, e));
   }
   const gdr_model *m = r->m;
   const double *x[4];
@@ -2370,11 +2404,54 @@ static int check_element(rd *r, const gdr_element *e)
     hmax = fmax(hmax, fabs(gdr_dot3(t, n)));
   }
   double warp = hmax / sqrt(area);
-  if (warp > RD_WARP_MAX) {
+  if (warp > RD_WARP_MAX && e->type != GDR_ELEM_S8R) {
     shape_warn(r, RD_WARP, e, "warped: warping ratio %.3g (limit 0.05)", warp);
   }
   shape_limits(r, e, amin, amax, lmin, lmax);
   return 0;
+}
+
+/* S8R beside a linear shell: an edge of the one does not conform to an edge of the other
+ * (its midside node has no partner), so a node shared between the kinds is an error at the
+ * linear element's line. */
+static int check_s8r_mix(rd *r)
+{
+  const gdr_model *m = r->m;
+  int n8 = 0;
+  for (int e = 0; e < m->nelems; e++) {
+    n8 += m->elems[e].type == GDR_ELEM_S8R;
+  }
+  if (n8 == 0 || n8 == m->nelems) {
+    return 0;
+  }
+  int *by8 = malloc(sizeof(int) * ((size_t)m->nnodes + 1));
+  GDR_CHECK(by8, GDR_ERR_NOMEM, "out of memory checking the S8R elements");
+  for (int i = 0; i < m->nnodes; i++) {
+    by8[i] = -1;
+  }
+  for (int e = 0; e < m->nelems; e++) {
+    for (int k = 0; k < 8 && m->elems[e].type == GDR_ELEM_S8R; k++) {
+      by8[m->elems[e].node[k]] = e;
+    }
+  }
+  int rc = 0;
+  for (int e = 0; e < m->nelems && rc == 0; e++) {
+    const gdr_element *el = &m->elems[e];
+    for (int k = 0; k < gdr_elem_nnodes(el->type) && el->type != GDR_ELEM_S8R && rc == 0; k++) {
+      int q = by8[el->node[k]];
+      if (q >= 0) {
+        static const char *const tn[GDR_ELEM_NTYPES] = {"S4R", "S4", "S3", "S8R"};
+        rc = gdr_deck_error(r->deck, el->src_file, el->src_line, "ELEMENT",
+                            "element %d (%s) shares node %d with the S8R element %d (line %d): "
+                            "a linear and a quadratic shell do not conform along an edge; mesh "
+                            "the shell with one kind",
+                            el->id, tn[el->type], m->nodes[el->node[k]].id, m->elems[q].id,
+                            m->elems[q].src_line);
+      }
+    }
+  }
+  free(by8);
+  return rc;
 }
 
 static int check_geometry(rd *r)
@@ -2382,6 +2459,7 @@ static int check_geometry(rd *r)
   for (int i = 0; i < r->m->nelems; i++) {
     GDR_CALL(check_element(r, &r->m->elems[i]));
   }
+  GDR_CALL(check_s8r_mix(r));
   static const char *const what[RD_NSHAPE] = {"warped", "distorted", "elongated"};
   for (int k = 0; k < RD_NSHAPE; k++) {
     if (r->nshape[k] > RD_WARN_LIST_MAX) {

@@ -19,10 +19,12 @@ static const gdr_param_spec p_node[] = {
     END};
 
 static const gdr_param_spec p_element[] = {
-    {"TYPE", GDR_PK_WORD, GDR_PF_REQUIRED, NOLIM, "S4R|S4|S3|SPRING1|SPRING2|SPRINGA|MASS|ROTARYI|B31",
+    {"TYPE", GDR_PK_WORD, GDR_PF_REQUIRED, NOLIM, "S4R|S4|S3|S8R|SPRING1|SPRING2|SPRINGA|MASS|ROTARYI|B31",
      NULL, NULL,
      "element type: S4R (reduced integration, hourglass-stabilised) or S4 (full integration) "
-     "4-node shells, S3 (3-node flat shell, Kirchhoff bending); SPRING1 (node to ground), SPRING2 (node to node, chosen DOFs), SPRINGA (axial, "
+     "4-node shells, S3 (3-node flat shell, Kirchhoff bending), S8R (8-node curved shell, "
+     "reduced integration: corners, then the midside nodes of edges 1-2, 2-3, 3-4, 4-1; not in "
+     "one mesh with the linear shells); SPRING1 (node to ground), SPRING2 (node to node, chosen DOFs), SPRINGA (axial, "
      "node to node) springs; MASS point mass; ROTARYI rotary inertia; B31 2-node Timoshenko "
      "beam"},
     {"ELSET", GDR_PK_NAME, 0, NOLIM, NULL, NULL, NULL, "also put the elements in this set"},

@@ -1,5 +1,5 @@
 /* shell.c — integrators of the 4-node shells S4 and S4R: stiffness, mass, load weights and
- * stress recovery; S3 is passed on to shell3.c (formulation summary in include/girder/shell.h). References: MITC4 shear,
+ * stress recovery; S3 is passed on to shell3.c, S8R to shell8.c (formulation summary in include/girder/shell.h). References: MITC4 shear,
  * Dvorkin & Bathe (1984); incompatible modes with Taylor's patch-test correction, Taylor,
  * Beresford & Wilson, IJNME 10 (1976) 1211-1219; hourglass vector, Flanagan & Belytschko
  * (1981); drilling penalty in the spirit of Hughes & Brezzi (1989). */
@@ -9,6 +9,7 @@
 #include "girder/error.h"
 #include "girder/model.h"
 #include "girder/shell3.h"
+#include "girder/shell8.h"
 #include "elem_internal.h"
 #include "shell_internal.h"
 
@@ -411,13 +412,13 @@ static void offset_links(const gdr_shell_geom *g, const gdr_shell_props *p, doub
   }
 }
 
-/* The S3 rows of a 4-row coordinate array (the first three). */
-#define S3_X(X) ((const double(*)[3])(X))
-
-int gdr_shell_stiffness(int type, const double X[4][3], const gdr_shell_props *p, double *K)
+int gdr_shell_stiffness(int type, const double X[][3], const gdr_shell_props *p, double *K)
 {
   if (type == GDR_ELEM_S3) {
-    return gdr_shell3_stiffness(S3_X(X), p, K);
+    return gdr_shell3_stiffness(X, p, K);
+  }
+  if (type == GDR_ELEM_S8R) {
+    return gdr_shell8_stiffness(X, p, K);
   }
   GDR_CALL(el_check_shell_props(p));
   gdr_shell_geom g;
@@ -435,11 +436,12 @@ int gdr_shell_stiffness(int type, const double X[4][3], const gdr_shell_props *p
   return 0;
 }
 
-int gdr_shell_area_weights(int type, const double X[4][3], double w[4], double normal[3])
+int gdr_shell_area_weights(int type, const double X[][3], double w[4], double normal[3])
 {
+  GDR_CHECK(type != GDR_ELEM_S8R, GDR_ERR_ARG, "S8R weights need gdr_shell_node_weights");
   if (type == GDR_ELEM_S3) {
     w[3] = 0.0;
-    return gdr_shell3_area_weights(S3_X(X), w, normal);
+    return gdr_shell3_area_weights(X, w, normal);
   }
   gdr_shell_geom g;
   GDR_CALL(gdr_shell_geom_build(X, &g));
@@ -462,11 +464,42 @@ int gdr_shell_area_weights(int type, const double X[4][3], double w[4], double n
   return 0;
 }
 
-int gdr_shell_mass(int type, const double X[4][3], const gdr_shell_props *p, int lumped,
+int gdr_shell_node_weights(int type, const double X[][3], double w[GDR_ELEM_MAXNODES],
+                           double normal[GDR_ELEM_MAXNODES][3])
+{
+  if (type == GDR_ELEM_S8R) {
+    return gdr_shell8_area_weights(X, w, normal);
+  }
+  GDR_CALL(gdr_shell_area_weights(type, X, w, normal[0]));
+  for (int i = 1; i < gdr_elem_nnodes(type); i++) {
+    memcpy(normal[i], normal[0], sizeof normal[i]);
+  }
+  return 0;
+}
+
+int gdr_shell_pressure_weights(int type, const double X[][3], double Wp[GDR_ELEM_MAXNODES][3])
+{
+  if (type == GDR_ELEM_S8R) {
+    return gdr_shell8_pressure_weights(X, Wp);
+  }
+  double w[4], n[3];
+  GDR_CALL(gdr_shell_area_weights(type, X, w, n));
+  for (int i = 0; i < gdr_elem_nnodes(type); i++) {
+    for (int k = 0; k < 3; k++) {
+      Wp[i][k] = w[i] * n[k];
+    }
+  }
+  return 0;
+}
+
+int gdr_shell_mass(int type, const double X[][3], const gdr_shell_props *p, int lumped,
                    double *M)
 {
   if (type == GDR_ELEM_S3) {
-    return gdr_shell3_mass(S3_X(X), p, lumped, M);
+    return gdr_shell3_mass(X, p, lumped, M);
+  }
+  if (type == GDR_ELEM_S8R) {
+    return gdr_shell8_mass(X, p, lumped, M);
   } /* S4R and S4 share the bilinear mass */
   GDR_CALL(el_check_shell_props(p));
   gdr_shell_geom g;
@@ -558,11 +591,14 @@ int gdr_shell_strain_at_centre(int type, const double X[4][3], const double *ue,
   return centre_strain(type, &g, ue, s);
 }
 
-int gdr_shell_stress(int type, const double X[4][3], const gdr_shell_props *p,
+int gdr_shell_stress(int type, const double X[][3], const gdr_shell_props *p,
                      const double *ue, double stress[3][6], double section[8])
 {
   if (type == GDR_ELEM_S3) {
-    return gdr_shell3_stress(S3_X(X), p, ue, stress, section);
+    return gdr_shell3_stress(X, p, ue, stress, section);
+  }
+  if (type == GDR_ELEM_S8R) {
+    return gdr_shell8_stress(X, p, ue, stress, section);
   }
   GDR_CALL(el_check_shell_props(p));
   gdr_shell_geom g;

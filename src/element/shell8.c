@@ -24,28 +24,10 @@ static const double g2w[2] = {1.0, 1.0};
 static const double g3x[3] = {-0.77459666924148337704, 0.0, 0.77459666924148337704};
 static const double g3w[3] = {5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0};
 
-/* Serendipity shape functions and their derivatives d/dxi, d/deta. */
+/* Serendipity shape functions and their derivatives d/dxi, d/deta (model.h). */
 static void shape(double xi, double eta, double N[8], double dN[8][2])
 {
-  for (int i = 0; i < 4; i++) {
-    double a = xi * nxi[i], b = eta * neta[i];
-    N[i] = 0.25 * (1.0 + a) * (1.0 + b) * (a + b - 1.0);
-    dN[i][0] = 0.25 * nxi[i] * (1.0 + b) * (2.0 * a + b);
-    dN[i][1] = 0.25 * neta[i] * (1.0 + a) * (a + 2.0 * b);
-  }
-  for (int i = 4; i < 8; i++) {
-    if (nxi[i] == 0.0) {
-      double b = eta * neta[i];
-      N[i] = 0.5 * (1.0 - xi * xi) * (1.0 + b);
-      dN[i][0] = -xi * (1.0 + b);
-      dN[i][1] = 0.5 * (1.0 - xi * xi) * neta[i];
-    } else {
-      double a = xi * nxi[i];
-      N[i] = 0.5 * (1.0 + a) * (1.0 - eta * eta);
-      dN[i][0] = 0.5 * nxi[i] * (1.0 - eta * eta);
-      dN[i][1] = -eta * (1.0 + a);
-    }
-  }
+  gdr_serendipity8(xi, eta, N, dN);
 }
 
 /* Element geometry: node coordinates, unit nodal directors, size^2 for the tolerances. */

@@ -393,9 +393,61 @@ const char *gdr_discrete_type_name(int type)
   return type >= 0 && type < 6 ? name[type] : "?";
 }
 
+void gdr_serendipity8(double xi, double eta, double N[8], double dN[8][2])
+{
+  static const double nxi[8] = {-1.0, 1.0, 1.0, -1.0, 0.0, 1.0, 0.0, -1.0};
+  static const double neta[8] = {-1.0, -1.0, 1.0, 1.0, -1.0, 0.0, 1.0, 0.0};
+  for (int i = 0; i < 4; i++) {
+    double a = xi * nxi[i], b = eta * neta[i];
+    N[i] = 0.25 * (1.0 + a) * (1.0 + b) * (a + b - 1.0);
+    dN[i][0] = 0.25 * nxi[i] * (1.0 + b) * (2.0 * a + b);
+    dN[i][1] = 0.25 * neta[i] * (1.0 + a) * (a + 2.0 * b);
+  }
+  for (int i = 4; i < 8; i++) {
+    if (nxi[i] == 0.0) {
+      double b = eta * neta[i];
+      N[i] = 0.5 * (1.0 - xi * xi) * (1.0 + b);
+      dN[i][0] = -xi * (1.0 + b);
+      dN[i][1] = 0.5 * (1.0 - xi * xi) * neta[i];
+    } else {
+      double a = xi * nxi[i];
+      N[i] = 0.5 * (1.0 + a) * (1.0 - eta * eta);
+      dN[i][0] = 0.5 * nxi[i] * (1.0 - eta * eta);
+      dN[i][1] = -eta * (1.0 + a);
+    }
+  }
+}
+
+/* An S8R's area: |x,xi x x,eta| over the 3 x 3 Gauss points (exact for a flat element with
+ * midside nodes at the middles, close for a curved one). */
+static double s8_area(const gdr_model *model, const int *v)
+{
+  static const double gx[3] = {-0.77459666924148337704, 0.0, 0.77459666924148337704};
+  static const double gw[3] = {5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0};
+  double a = 0.0;
+  for (int p = 0; p < 3; p++) {
+    for (int q = 0; q < 3; q++) {
+      double N[8], dN[8][2], t1[3] = {0.0, 0.0, 0.0}, t2[3] = {0.0, 0.0, 0.0}, n[3];
+      gdr_serendipity8(gx[p], gx[q], N, dN);
+      for (int i = 0; i < 8; i++) {
+        for (int k = 0; k < 3; k++) {
+          t1[k] += dN[i][0] * model->nodes[v[i]].x[k];
+          t2[k] += dN[i][1] * model->nodes[v[i]].x[k];
+        }
+      }
+      gdr_cross3(t1, t2, n);
+      a += gw[p] * gw[q] * gdr_norm3(n);
+    }
+  }
+  return a;
+}
+
 double gdr_model_elem_area(const gdr_model *model, int e)
 {
   const int *v = model->elems[e].node;
+  if (model->elems[e].type == GDR_ELEM_S8R) {
+    return s8_area(model, v);
+  }
   const int s3 = model->elems[e].type == GDR_ELEM_S3; /* (x1 - x0) x (x2 - x0) */
   double d1[3], d2[3], n[3];
   gdr_sub3(model->nodes[v[s3 ? 1 : 2]].x, model->nodes[v[0]].x, d1);

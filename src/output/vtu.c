@@ -241,7 +241,7 @@ static void src_fill(const vtu_src *s, size_t first, size_t count, unsigned char
     default: { /* the cell's type from its length in the connectivity */
       const int *end = s->p;
       int len = end[j] - (j > 0 ? end[j - 1] : 0);
-      buf[i] = len == 3 ? GDR_VTK_TRIANGLE : GDR_VTK_QUAD;
+      buf[i] = len == 3 ? GDR_VTK_TRIANGLE : len == 8 ? GDR_VTK_QUADRATIC_QUAD : GDR_VTK_QUAD;
       break;
     }
     }
@@ -362,25 +362,56 @@ static char *dup_str(const char *s)
   return d;
 }
 
+/* The points of cell c of conn (stride entries each): a prefix of non-negative indices below
+ * npoints, -1 after it; 3, 4 or 8 of them. -1 when the cell is not so. */
+static int cell_length(const int *conn, size_t stride, size_t c, int npoints)
+{
+  size_t n = 0;
+  while (n < stride && conn[stride * c + n] >= 0 && conn[stride * c + n] < npoints) {
+    n++;
+  }
+  for (size_t k = n; k < stride; k++) {
+    if (conn[stride * c + k] != -1) {
+      return -1;
+    }
+  }
+  return n == 3 || n == 4 || n == 8 ? (int)n : -1;
+}
+
 int gdr_vtu_begin(const char *path, int npoints, const double *xyz, int ncells, const int *conn4,
                   gdr_vtu **w)
+{
+  return gdr_vtu_begin_cells(path, npoints, xyz, ncells, conn4, 4, w);
+}
+
+int gdr_vtu_begin_cells(const char *path, int npoints, const double *xyz, int ncells,
+                        const int *conn, int stride, gdr_vtu **w)
 {
   GDR_CHECK(w, GDR_ERR_ARG, "gdr_vtu_begin: NULL output pointer");
   *w = NULL;
   GDR_CHECK(path && path[0], GDR_ERR_ARG, "gdr_vtu_begin: empty path");
   GDR_CHECK(npoints >= 0 && ncells >= 0, GDR_ERR_ARG, "%s: negative point or cell count", path);
-  GDR_CHECK((npoints == 0 || xyz) && (ncells == 0 || conn4), GDR_ERR_ARG,
+  GDR_CHECK((npoints == 0 || xyz) && (ncells == 0 || conn), GDR_ERR_ARG,
             "%s: missing points or connectivity", path);
-  for (size_t k = 0; k < 4 * (size_t)ncells; k++) {
-    GDR_CHECK((conn4[k] >= 0 || (k % 4 == 3 && conn4[k] == -1)) && conn4[k] < npoints,
-              GDR_ERR_ARG, "%s: cell %zu refers to point %d, mesh has %d points", path, k / 4,
-              conn4[k], npoints);
+  GDR_CHECK(stride >= 4 && stride <= GDR_ELEM_MAXNODES, GDR_ERR_ARG,
+            "%s: connectivity of %d entries a cell", path, stride);
+  size_t total = 0;
+  for (size_t k = 0; k < (size_t)stride * (size_t)ncells; k++) {
+    GDR_CHECK(conn[k] < npoints, GDR_ERR_ARG, "%s: cell %zu refers to point %d, mesh has %d points",
+              path, k / (size_t)stride, conn[k], npoints);
+  }
+  for (size_t c = 0; c < (size_t)ncells; c++) {
+    int len = cell_length(conn, (size_t)stride, c, npoints);
+    GDR_CHECK(len > 0, GDR_ERR_ARG,
+              "%s: cell %zu is not 3, 4 or 8 points of the mesh's %d (then -1)", path, c,
+              npoints);
+    total += (size_t)len;
   }
   gdr_vtu *v = calloc(1, sizeof *v);
   GDR_CHECK(v, GDR_ERR_NOMEM, "out of memory for %s", path);
   v->path = dup_str(path);
   v->xyz = malloc(3 * (size_t)npoints * sizeof(double) + 1);
-  v->conn = malloc(4 * (size_t)ncells * sizeof(int) + 1);
+  v->conn = malloc(total * sizeof(int) + 1);
   v->end = malloc((size_t)ncells * sizeof(int) + 1);
   if (!v->path || !v->xyz || !v->conn || !v->end) {
     gdr_vtu_abort(&v);
@@ -392,8 +423,8 @@ int gdr_vtu_begin(const char *path, int npoints, const double *xyz, int ncells, 
   }
   int nc = 0;
   for (size_t c = 0; c < (size_t)ncells; c++) {
-    for (size_t k = 0; k < 4 && conn4[4 * c + k] >= 0; k++) {
-      v->conn[nc++] = conn4[4 * c + k];
+    for (size_t k = 0; k < (size_t)stride && conn[(size_t)stride * c + k] >= 0; k++) {
+      v->conn[nc++] = conn[(size_t)stride * c + k];
     }
     v->end[c] = nc;
   }
@@ -646,21 +677,29 @@ int gdr_vtu_write_pvd(const char *path, int n, const double *times, const char *
   return gdr_file_commit(&of);
 }
 
+void gdr_vtu_elem_cell(const gdr_element *el, int cell[GDR_ELEM_MAXNODES])
+{
+  const int nn = gdr_elem_nnodes(el->type);
+  for (int k = 0; k < GDR_ELEM_MAXNODES; k++) {
+    cell[k] = k < nn ? el->node[k] : -1;
+  }
+}
+
 int gdr_vtu_begin_model(const char *path, const gdr_model *m, gdr_vtu **w)
 {
   *w = NULL;
   size_t nn = (size_t)m->nnodes, ne = (size_t)m->nelems;
   double *xyz = malloc((3 * nn + 1) * sizeof *xyz);
-  int *conn = malloc((4 * ne + 1) * sizeof *conn);
+  int *conn = malloc((GDR_ELEM_MAXNODES * ne + 1) * sizeof *conn);
   int rc = 0;
   GDR_CHECK_GOTO(rc, done, xyz && conn, GDR_ERR_NOMEM, "out of memory writing %s", path);
   for (size_t i = 0; i < nn; i++) {
     memcpy(xyz + 3 * i, m->nodes[i].x, 3 * sizeof(double));
   }
   for (size_t e = 0; e < ne; e++) {
-    memcpy(conn + 4 * e, m->elems[e].node, 4 * sizeof(int));
+    gdr_vtu_elem_cell(&m->elems[e], conn + GDR_ELEM_MAXNODES * e);
   }
-  rc = gdr_vtu_begin(path, m->nnodes, xyz, m->nelems, conn, w);
+  rc = gdr_vtu_begin_cells(path, m->nnodes, xyz, m->nelems, conn, GDR_ELEM_MAXNODES, w);
 done:
   free(xyz);
   free(conn);

@@ -148,7 +148,9 @@ static int write_damage_vtu(const char *dir, const fat_ctx *o, const double *xyz
     a[(3 * k + 2) * m->nelems + e] = gdr_fatigue_equivalent_range(&fa->curve, dl, GDR_SN_NREF);
     in[e] = 1;
   }
-  GDR_CALL_GOTO(rc, fail, gdr_vtu_begin(path, m->nnodes, xyz, m->nelems, conn, &w));
+  GDR_CALL_GOTO(rc, fail,
+                gdr_vtu_begin_cells(path, m->nnodes, xyz, m->nelems, conn, GDR_ELEM_MAXNODES,
+                                    &w));
   GDR_CALL_GOTO(rc, fail,
                 gdr_vtu_field_text(w, "units", "damage_*, damage_life_* [-]; dsigma_e2_* [Pa]; "
                                                "counted, element_id [-]"));

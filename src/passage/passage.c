@@ -950,7 +950,7 @@ static int stress_fields_make(const gdr_model *m, const psg_spec *sp,
   }
   int nlive = w->ms->nlive;
   w->S = gdr_mem_alloc(sizeof(double) * ((size_t)nlive * M + 1));
-  double *wk = malloc(sizeof(double) * GDR_SHELL_NDOF * (size_t)M);
+  double *wk = malloc(sizeof(double) * (size_t)w->ms->ncol * (size_t)M);
   if (!w->S || !wk) {
     free(wk);
     return gdr_error_push(GDR_ERR_NOMEM, __func__, __FILE__, __LINE__,

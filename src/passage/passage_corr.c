@@ -92,7 +92,7 @@ static int part_worker(void *arg)
   p->roff = malloc(sizeof(size_t) * ((size_t)nfp + 1));
   p->voff = malloc(sizeof(size_t) * ((size_t)nfp + 1));
   double *tmp = gdr_mem_alloc(sizeof(double) * (size_t)nrow * PSG_CORR_CHUNK);
-  double *wk = malloc(sizeof(double) * GDR_SHELL_NDOF * PSG_CORR_CHUNK);
+  double *wk = malloc(sizeof(double) * (size_t)ms->ncol * PSG_CORR_CHUNK);
   double *ut = gdr_mem_alloc(sizeof(double) * (size_t)nd * PSG_CORR_CHUNK);
   int rc = 0;
   GDR_CHECK_GOTO(rc, done, p->val && p->roff && p->voff && tmp && wk && ut, GDR_ERR_NOMEM,

@@ -49,7 +49,7 @@ static void mesh_free(mesh *g)
 static int mesh_make(const gdr_model *m, mesh *g)
 {
   g->xyz = malloc(sizeof(double) * 3 * (size_t)m->nnodes);
-  g->conn = malloc(sizeof(int) * 4 * (size_t)m->nelems);
+  g->conn = malloc(sizeof(int) * GDR_ELEM_MAXNODES * (size_t)m->nelems);
   g->eid = malloc(sizeof(int) * (size_t)m->nelems);
   if (!g->xyz || !g->conn || !g->eid) {
     mesh_free(g);
@@ -59,7 +59,7 @@ static int mesh_make(const gdr_model *m, mesh *g)
     memcpy(g->xyz + 3 * (size_t)i, m->nodes[i].x, 3 * sizeof(double));
   }
   for (int e = 0; e < m->nelems; e++) {
-    memcpy(g->conn + 4 * (size_t)e, m->elems[e].node, 4 * sizeof(int));
+    gdr_vtu_elem_cell(&m->elems[e], g->conn + GDR_ELEM_MAXNODES * (size_t)e);
     g->eid[e] = m->elems[e].id;
   }
   return 0;
@@ -147,7 +147,7 @@ static int write_envelope(const char *dir, const out_ctx *o, const mesh *g)
   char path[4200];
   snprintf(path, sizeof path, "%s/envelope.vtu", dir);
   gdr_vtu *w = NULL;
-  GDR_CALL(gdr_vtu_begin(path, m->nnodes, g->xyz, m->nelems, g->conn, &w));
+  GDR_CALL(gdr_vtu_begin_cells(path, m->nnodes, g->xyz, m->nelems, g->conn, GDR_ELEM_MAXNODES, &w));
   int rc = 0;
   double *a = malloc(sizeof(double) * 6 * (size_t)m->nelems);
   GDR_CHECK_GOTO(rc, fail, a, GDR_ERR_NOMEM, "envelope: out of memory");
@@ -181,7 +181,7 @@ static int write_frame(const char *path, const out_ctx *o, const mesh *g, int f,
   const psg_result *r = o->r;
   size_t nn = (size_t)m->nnodes;
   gdr_vtu *w = NULL;
-  GDR_CALL(gdr_vtu_begin(path, m->nnodes, g->xyz, m->nelems, g->conn, &w));
+  GDR_CALL(gdr_vtu_begin_cells(path, m->nnodes, g->xyz, m->nelems, g->conn, GDR_ELEM_MAXNODES, &w));
   int rc = 0;
   GDR_CALL_GOTO(rc, fail, gdr_vtu_field_value(w, "time_s", r->t[r->frame_it[f]]));
   GDR_CALL_GOTO(rc, fail, gdr_vtu_field_text(w, "units", "U [m]; stress_*, mises_* [Pa]; "

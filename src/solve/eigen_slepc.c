@@ -37,18 +37,20 @@
 #define SLP_MAXITER 300
 /* Denominator switch for rigid-body residuals (eigen.h). */
 #define SLP_RIGID_REL 1e-8
-#define NDOF GDR_SHELL_NDOF
+#define NDOF GDR_SHELL_MAXDOF /* the element layout: 8 nodes x 6, the nodes past an element's own
+                              * padded (eq -1, zero matrix entries) */
 
 enum { CMD_QUIT = 0, CMD_SOLVE = 1 };
 
 /* One element as a rank needs it: everything to compute K_e, M_e and put them in place. */
 typedef struct slp_elem {
   int type;
-  int nn;        /* nodes: 4, or 3 for an S3 (whose node[3] repeats node[0], eq[18..] = -1) */
-  int node[4];   /* model node indices (for the adjacency of the preallocation) */
+  int nn;        /* nodes: 4, 3 for an S3, 8 for an S8R (node[nn..] repeat node[0], their eq
+                    -1) */
+  int node[GDR_ELEM_MAXNODES]; /* model node indices (for the adjacency of the preallocation) */
   int eq[NDOF];  /* equation in the part-by-part numbering, -1 where prescribed */
   int counted;   /* 1 on exactly one rank: its share of the total mass */
-  double X[4][3];
+  double X[GDR_ELEM_MAXNODES][3];
   gdr_shell_props p;
 } slp_elem;
 
@@ -172,7 +174,12 @@ static size_t unique_pairs(uint64_t *pr, size_t k)
 static int node_graph(const gdr_model *model, idx_t *xadj, idx_t **adjncy)
 {
   const int nn = model->nnodes;
-  uint64_t *pr = malloc((12 * (size_t)model->nelems + 1) * sizeof *pr);
+  size_t npr = 0;
+  for (int e = 0; e < model->nelems; e++) {
+    const size_t ne = (size_t)gdr_elem_nnodes(model->elems[e].type);
+    npr += ne * (ne - 1);
+  }
+  uint64_t *pr = malloc((npr + 1) * sizeof *pr);
   GDR_CHECK(pr, GDR_ERR_NOMEM, "out of memory for the node graph");
   size_t k = 0;
   for (int e = 0; e < model->nelems; e++) {
@@ -277,8 +284,12 @@ static int pack_part(const gdr_model *model, const gdr_dofmap *map, const int *p
   P->lo = start[p];
   P->hi = start[p + 1];
   for (int e = 0; e < model->nelems; e++) {
-    const int *v = model->elems[e].node;
-    P->nel += part[v[0]] == p || part[v[1]] == p || part[v[2]] == p || part[v[3]] == p;
+    const int *v = model->elems[e].node, nn = gdr_elem_nnodes(model->elems[e].type);
+    int mine = 0;
+    for (int a = 0; a < nn; a++) {
+      mine |= part[v[a]] == p;
+    }
+    P->nel += mine;
   }
   P->el = malloc(((size_t)P->nel + 1) * sizeof *P->el);
   P->old_eq = malloc(((size_t)(P->hi - P->lo) + 1) * sizeof *P->old_eq);
@@ -298,7 +309,7 @@ static int pack_part(const gdr_model *model, const gdr_dofmap *map, const int *p
     E->type = model->elems[e].type;
     E->nn = nn;
     E->counted = part[v[0]] == p;
-    for (int a = 0; a < 4; a++) {
+    for (int a = 0; a < GDR_ELEM_MAXNODES; a++) {
       E->node[a] = a < nn ? v[a] : v[0];
       for (int d = 0; d < GDR_NDOF; d++) {
         int q = a < nn ? map->eq[GDR_NDOF * v[a] + d] : -1;
@@ -357,7 +368,11 @@ static int preallocation(const slp_part *P, int nnodes, PetscInt *d_nnz, PetscIn
 {
   int *first = malloc(((size_t)nnodes + 1) * sizeof *first);
   int *nfree = calloc((size_t)nnodes + 1, sizeof *nfree);
-  uint64_t *pr = malloc((16 * (size_t)P->nel + 1) * sizeof *pr);
+  size_t npr = 0;
+  for (int e = 0; e < P->nel; e++) {
+    npr += (size_t)P->el[e].nn * (size_t)P->el[e].nn;
+  }
+  uint64_t *pr = malloc((npr + 1) * sizeof *pr);
   int rc = 0;
   GDR_CHECK_GOTO(rc, done, first && nfree && pr, GDR_ERR_NOMEM,
                  "out of memory for the preallocation of %d rows", P->hi - P->lo);
@@ -434,11 +449,10 @@ static int sorted_dofs(const slp_elem *E, PetscInt *col, int *dof)
   return m;
 }
 
-/* An 18 x 18 row-major matrix in the first 324 entries of A, spread in place to the leading
- * block of a 24 x 24 one, the rest zero. */
-static void pad_s3(double *A)
+/* An n3 x n3 row-major matrix (n3 = 6 nodes: 18, 24) in the first n3^2 entries of A, spread
+ * in place to the leading block of the NDOF x NDOF layout, the rest zero. */
+static void pad_matrix(double *A, int n3)
 {
-  const int n3 = 3 * GDR_NDOF;
   for (int r = n3 - 1; r >= 0; r--) {
     memmove(A + (size_t)r * NDOF, A + (size_t)r * n3, (size_t)n3 * sizeof *A);
     memset(A + (size_t)r * NDOF + n3, 0, (size_t)(NDOF - n3) * sizeof *A);
@@ -459,10 +473,10 @@ static int add_element(const slp_part *P, const slp_elem *E, int lumped, Mat K, 
     rc = gdr_shell_mass(E->type, E->X, &E->p, lumped, Me);
   }
   GDR_CHECK(rc == 0, rc, "element with nodes %d, %d, %d, %d (model indices): degenerate",
-            E->node[0], E->node[1], E->node[2], E->nn == 4 ? E->node[3] : -1);
-  if (E->nn == 3) { /* an S3's 18 x 18 matrices, zero-padded to the 24 x 24 layout */
-    pad_s3(Ke);
-    pad_s3(Me);
+            E->node[0], E->node[1], E->node[2], E->nn >= 4 ? E->node[3] : -1);
+  if (E->nn < GDR_ELEM_MAXNODES) { /* 18 x 18, 24 x 24 matrices zero-padded to the layout */
+    pad_matrix(Ke, GDR_NDOF * E->nn);
+    pad_matrix(Me, GDR_NDOF * E->nn);
   }
   const size_t m = (size_t)(P->hi - P->lo);
   const int nc = sorted_dofs(E, col, dof);

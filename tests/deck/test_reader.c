@@ -673,6 +673,31 @@ END_TEST
 /* S3 and S4R in one deck: each element keeps its type and nodes (an S3's fourth is -1),
  * *NSET, ELSET= takes a triangle's three nodes, and the edge 5-2 that triangle 3 shares with
  * the quad is marked straight (its third edge: bit 2), the others not. */
+/* S8R: eight nodes, corners then midsides; a flat one's area is its corners' quad. */
+START_TEST(test_s8r)
+{
+  gdr_model *m = read_ok("s8r-ok.inp",
+                         "*NODE\n1, 0, 0, 0\n2, 1, 0, 0\n3, 2, 0, 0\n4, 0, 1, 0\n"
+                         "6, 2, 1, 0\n7, 0, 2, 0\n8, 1, 2, 0\n9, 2, 2, 0\n"
+                         "*ELEMENT, TYPE=S8R, ELSET=E\n1, 1, 3, 9, 7, 2, 6, 8, 4\n"
+                         "*NSET, NSET=EN, ELSET=E\n"
+                         "*MATERIAL, NAME=C\n*ELASTIC\n3.45e10, 0.2\n"
+                         "*SHELL SECTION, ELSET=E, MATERIAL=C\n0.25\n",
+                         NULL);
+  ck_assert_int_eq(m->nelems, 1);
+  ck_assert_int_eq(m->elems[0].type, GDR_ELEM_S8R);
+  ck_assert_int_eq(gdr_elem_nnodes(m->elems[0].type), 8);
+  ck_assert_int_eq(gdr_elem_ncorners(m->elems[0].type), 4);
+  ck_assert_int_eq(m->nodes[m->elems[0].node[4]].id, 2);
+  ck_assert_int_eq(m->nodes[m->elems[0].node[7]].id, 4);
+  int en = gdr_model_find_nset(m, "EN");
+  ck_assert_int_ge(en, 0);
+  ck_assert_int_eq(m->nsets[en].n, 8);
+  ck_assert_double_eq_tol(gdr_model_elem_area(m, 0), 4.0, 1e-14);
+  gdr_model_destroy(&m);
+}
+END_TEST
+
 START_TEST(test_triangles_mixed)
 {
   gdr_model *m = read_ok("mixed.inp",
@@ -983,8 +1008,24 @@ START_TEST(test_errors_nodes_elements)
   expect_fail("badid.inp", variant(8, "five, 1.25, 0.95", NULL), 8, "NODE", "expected an integer");
   expect_fail("notype.inp", variant(13, "*ELEMENT, ELSET=PLATE", NULL), 13, "ELEMENT",
               "parameter TYPE is required");
-  expect_fail("s8r.inp", variant(13, "*ELEMENT, TYPE=S8R, ELSET=PLATE", NULL), 13, "ELEMENT",
-              "TYPE: expected S4R, S4, S3, SPRING1, SPRING2, SPRINGA, MASS, ROTARYI or B31, got 'S8R'");
+  expect_fail("s8r.inp", variant(13, "*ELEMENT, TYPE=S8R, ELSET=PLATE", NULL), 14, "ELEMENT",
+              "element 11: expected 8 nodes (id, n1, ..., n8), got 4");
+  expect_fail("s8-type.inp", variant(13, "*ELEMENT, TYPE=S9R5, ELSET=PLATE", NULL), 13, "ELEMENT",
+              "TYPE: expected S4R, S4, S3, S8R, SPRING1, SPRING2, SPRINGA, MASS, ROTARYI or B31, "
+              "got 'S9R5'");
+  /* the whole plate as one S8R beside the S4R of the base deck */
+  expect_fail("s8-mix.inp", variant(0, NULL, "*ELEMENT, TYPE=S8R, ELSET=PLATE\n15, 1, 3, 9, 7, 2, 6, 8, 4\n"),
+              14, "ELEMENT",
+              "element 11 (S4R) shares node 1 with the S8R element 15 (line 26): a linear and a "
+              "quadratic shell do not conform");
+  expect_fail("s8-midside.inp",
+              variant(13,
+                      "*ELEMENT, TYPE=S8R, ELSET=PLATE\n21, 1, 3, 9, 7, 6, 2, 8, 4\n"
+                      "*ELEMENT, TYPE=S4R, ELSET=PLATE",
+                      NULL),
+              14, "ELEMENT",
+              "element 21: midside node 6 is not near the middle of the edge from node 1 to node 3 "
+              "(at 1 of its length");
   expect_fail("undefnode.inp", variant(15, "12, 2, 3, 66, 5", NULL), 15, "ELEMENT",
               "node 66 is not defined");
   expect_fail("repeat.inp", variant(15, "12, 2, 3, 6, 3", NULL), 15, "ELEMENT",
@@ -1244,6 +1285,7 @@ int main(void)
   tcase_add_test(tm, test_offset_nonstructural);
   tcase_add_test(tm, test_shape_warnings);
   tcase_add_test(tm, test_triangles_mixed);
+  tcase_add_test(tm, test_s8r);
   tcase_add_test(tm, test_output_requests);
   tcase_add_test(tm, test_committed_decks);
   tcase_add_test(tm, test_large_sparse_ids);

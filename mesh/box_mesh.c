@@ -20,6 +20,7 @@
 #include "box_geom.h"
 #include "girder/box_girder.h"
 #include "girder/error.h"
+#include "girder/quadratic.h"
 
 /* One wall of the section mesh: a straight run of section points. */
 typedef struct mesh_wall {
@@ -797,8 +798,14 @@ int gdr_box_girder_generate(const gdr_box_params *p, gdr_model *model)
   diaphragm_elements(&b, model);
   stiffener_elements(&b, model);
   add_sections(&b, model);
+  const int ns0 = model->nnsets;
   hand_over(&b, model);
   free_build(&b);
+  if (p->elem_type == GDR_ELEM_S8R) { /* the quads' edges take their midside nodes */
+    rc = gdr_mesh_quadratic(model, b.ne0, ns0);
+    GDR_CHECK(rc == 0, rc, "*BOX GIRDER: out of memory for the S8R midside nodes");
+    return 0;
+  }
   /* O(1) id lookups over the new nodes; if this runs out of memory the maps stay empty and
    * gdr_model_node_index falls back to a scan, so the model is still complete and correct */
   (void)gdr_model_build_index(model);

@@ -193,9 +193,10 @@ static const gdr_param_spec box_spec[BP_COUNT + 1] = {
                   "together with N WEB"},
     [BP_N_WEB] = {"N WEB", COUNT(BOX_MAX_NAROUND), "from NAROUND",
                   "elements down each web; only together with N BAY"},
-    [BP_TYPE] = {"TYPE", GDR_PK_WORD, 0, NOLIM, "S4R|S4", NULL, "S4R",
-                 "shell element: S4R (reduced integration, hourglass-stabilised) or S4 (full "
-                 "integration)"},
+    [BP_TYPE] = {"TYPE", GDR_PK_WORD, 0, NOLIM, "S4R|S4|S8R", NULL, "S4R",
+                 "shell element: S4R (reduced integration, hourglass-stabilised), S4 (full "
+                 "integration) or S8R (8-node, the same NX x NAROUND elements with a node at the "
+                 "middle of every edge: three times the nodes; not for *PASSAGE)"},
     [BP_BEARINGS] = {"BEARINGS", GDR_PK_WORD, 0, NOLIM, "WEBS|OUTER", NULL, "WEBS",
                      "bearings at the web feet of every support line (both end sections of a "
                      "single span): under every web (WEBS) or under the two outer webs (OUTER)"},
@@ -265,7 +266,7 @@ enum box_dst_kind {
 typedef struct box_dst {
   int kind;     /* enum box_dst_kind */
   size_t off;   /* offset of the field in gdr_box_params */
-  int value[2]; /* DST_WORD: the enum value of each word of the spec, in its order */
+  int value[3]; /* DST_WORD: the enum value of each word of the spec, in its order */
 } box_dst;
 
 #define F(field) offsetof(gdr_box_params, field)
@@ -320,7 +321,7 @@ static const box_dst box_dst_table[BP_COUNT] = {
     [BP_N_CANTILEVER] = INT(n_cantilever),
     [BP_N_BAY] = INT(n_bay),
     [BP_N_WEB] = INT(n_web),
-    [BP_TYPE] = {DST_WORD, F(elem_type), {GDR_ELEM_S4R, GDR_ELEM_S4}},
+    [BP_TYPE] = {DST_WORD, F(elem_type), {GDR_ELEM_S4R, GDR_ELEM_S4, GDR_ELEM_S8R}},
     [BP_BEARINGS] = {DST_WORD, F(bearings), {GDR_BOX_BEARINGS_WEBS, GDR_BOX_BEARINGS_OUTER}},
     [BP_BEARING_WIDTH] = REAL(bearing_width),
     [BP_LANE_OFFSET] = REAL(lane_offset),
@@ -594,14 +595,17 @@ static int field_text(const gdr_box_params *p, int i, char *buf, size_t len)
   case DST_WORD: {
     int w = *(const int *)field;
     /* the word of the value, or the number itself, which the word list refuses */
-    const char *words = box_spec[i].words, *bar = strchr(words, '|');
-    if (w == d->value[0]) {
-      snprintf(buf, len, "%.*s", (int)(bar - words), words);
-    } else if (w == d->value[1]) {
-      snprintf(buf, len, "%s", bar + 1);
-    } else {
-      snprintf(buf, len, "%d", w);
+    const char *words = box_spec[i].words;
+    for (int k = 0; words && *words; k++) {
+      const char *bar = strchr(words, '|');
+      int n = bar ? (int)(bar - words) : (int)strlen(words);
+      if (k < (int)(sizeof d->value / sizeof d->value[0]) && w == d->value[k]) {
+        snprintf(buf, len, "%.*s", n, words);
+        return 0;
+      }
+      words = bar ? bar + 1 : words + n;
     }
+    snprintf(buf, len, "%d", w);
     return 0;
   }
   case DST_NAME:

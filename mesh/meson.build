@@ -4,5 +4,6 @@ gdr_sources += files(
   'box_mesh.c',
   'box_params.c',
   'box_stations.c',
+  'quadratic.c',
   'section_props.c',
 )

@@ -23,8 +23,9 @@ class.
 
 With --examples DIR (Debian's calculix-ccx-test puts CalculiX's own test decks in
 /usr/share/doc/calculix-ccx-test/examples/test) it runs instead every deck there with girder's
-element types (S4, S4R, S3, S8R, B31), unchanged, through girder, and says which run (exit 0)
-and why the others do not (girder's first error).
+element types (S4, S4R, S3, S8R, B31), unchanged, through girder, and says which run and why
+the others do not (girder's first error); exit 1 when girder refuses one for another reason than
+a keyword or parameter it names as not supported.
 
 usage: ccx_interop.py [DECK ...] [--girder PATH] [--ccx PATH] [--keep DIR] [--bands]
                       [--skip-missing] [--timeout S]
@@ -251,7 +252,8 @@ def compare(deck, work, girder, ccx, timeout):
 
 def run_examples(folder, girder, timeout):
     """CalculiX's example decks with shell or beam elements through girder, unchanged; the number
-    of decks of girder's element types (S8R is not read from decks yet) that girder refuses."""
+    of them that girder refuses for another reason than a keyword or parameter it does not have
+    (those it names: the deck uses what girder does not support)."""
     decks = []
     for path in sorted(glob.glob(os.path.join(folder, "*.inp"))):
         types = {p.get("TYPE", "").upper() for kw, p, _ in cards(path) if kw == "ELEMENT"}
@@ -267,7 +269,9 @@ def run_examples(folder, girder, timeout):
                                capture_output=True, text=True, timeout=timeout)
             err = [ln for ln in r.stderr.splitlines() if ln.startswith("error:")]
             ok += r.returncode == 0
-            bad += r.returncode != 0 and types <= {"S4", "S4R", "S3", "B31"}
+            unsupported = any("unknown or unsupported keyword" in e or
+                              "is not supported by girder" in e for e in err)
+            bad += r.returncode != 0 and not unsupported
             print(f"{name:24s} {','.join(sorted(types)):12s} " +
                   ("runs" if r.returncode == 0 else
                    "girder refuses: " + (err[0] if err else "exit %d" % r.returncode)))

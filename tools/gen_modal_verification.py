@@ -18,7 +18,8 @@ Problems (every deck as S4R and S4 unless said):
   fv15-N-TYPE.inp              NAFEMS FV15 clamped thin rhombic plate: side 10 m, 45 deg skew,
                                t = 0.05 m, N x N parallelograms, 6 modes; S4 and S3 (each
                                parallelogram split along its short diagonal) at N = 12, 24, 48,
-                               S4R at N = 12 (on parallelograms S4R is S4)
+                               S4R at N = 12 (on parallelograms S4R is S4), S8R at N = 6, 12
+  fv52-N-s8r.inp               FV52 with S8R at N = 4, 8, 16 (consistent mass)
   eigen-err-nmodes.inp         *FREQUENCY asking for more modes than the model has equations
   eigen-err-density.inp        frequency step on a material without *DENSITY
 
@@ -43,7 +44,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 DEFAULT_OUTDIR = os.path.normpath(os.path.join(HERE, "..", "input", "verification"))
 GENERATOR = "tools/gen_modal_verification.py"
 
-ELEMENT_TYPES = {"s4r": "S4R", "s4": "S4", "s3": "S3"}
+ELEMENT_TYPES = {"s4r": "S4R", "s4": "S4", "s3": "S3", "s8r": "S8R"}
 PER_LINE = 8
 
 STEEL_E = 200.0e9
@@ -58,7 +59,7 @@ FV52_NAFEMS = [45.897, 109.44, 109.44, 167.89, 204.51, 204.51, 256.50, 256.50]
 FV15_NAFEMS = [7.938, 12.835, 17.941, 19.133, 24.009, 27.922]
 FV15_SIDE, FV15_SKEW_DEG, FV15_H = 10.0, 45.0, 0.05
 # S4R coincides with S4 on parallelograms (include/girder/shell.h), so it has the 12 x 12 deck only
-FV15_MESHES = {"s4": (12, 24, 48), "s4r": (12,), "s3": (12, 24, 48)}
+FV15_MESHES = {"s4": (12, 24, 48), "s4r": (12,), "s3": (12, 24, 48), "s8r": (6, 12)}
 
 
 def fmt(x):
@@ -127,9 +128,47 @@ class Deck:
         return "\n".join(self.lines) + "\n"
 
 
+def order(etype):
+    """Node intervals per element side: 2 for the 8-node S8R, 1 for the others."""
+    return 2 if etype == "s8r" else 1
+
+
+def s8_mesh(deck, nx, ny, point):
+    """Nodes (NSET NALL) and S8R elements (ELSET EALL) of an nx x ny grid of 8-node elements:
+    node (i, j) of the grid of half-elements (0 <= i <= 2 nx, 0 <= j <= 2 ny, no node where
+    both are odd: the element centres) at point(i / (2 nx), j / (2 ny)) has id
+    j (2 nx + 1) + i + 1; element corners counter-clockwise, then the midsides of edges 1-2,
+    2-3, 3-4, 4-1.  Returns the node id map on the half-element grid."""
+    mx, my = 2 * nx, 2 * ny
+
+    def nid(i, j):
+        return j * (mx + 1) + i + 1
+
+    deck.add("*NODE, NSET=NALL")
+    for j in range(my + 1):
+        for i in range(mx + 1):
+            if i % 2 == 1 and j % 2 == 1:
+                continue
+            x, y = point(i / mx, j / my)
+            deck.add("%d, %s, %s, 0" % (nid(i, j), fmt(x), fmt(y)))
+    deck.add("*ELEMENT, TYPE=S8R, ELSET=EALL")
+    eid = 1
+    for j in range(0, my, 2):
+        for i in range(0, mx, 2):
+            q = (nid(i, j), nid(i + 2, j), nid(i + 2, j + 2), nid(i, j + 2),
+                 nid(i + 1, j), nid(i + 2, j + 1), nid(i + 1, j + 2), nid(i, j + 1))
+            deck.add("%d, %s" % (eid, ", ".join("%d" % v for v in q)))
+            eid += 1
+    return nid
+
+
 def plate_mesh(deck, a, b, nx, ny, etype):
     """Nodes (NSET NALL) and elements (ELSET EALL) of an a x b plate in the x-y plane; node
-    (i, j) at x = i a / nx, y = j b / ny has id j (nx + 1) + i + 1.  Returns the node id map."""
+    (i, j) at x = i a / nx, y = j b / ny has id j (nx + 1) + i + 1.  Returns the node id map.
+    S8R: s8_mesh, the map on the grid of half-elements."""
+    if etype == "s8r":
+        return s8_mesh(deck, nx, ny, lambda u, v: (a * u, b * v))
+
     def nid(i, j):
         return j * (nx + 1) + i + 1
 
@@ -192,7 +231,7 @@ def ss_plate_model(deck, title, a, b, n, etype, h):
     """Heading, n x n mesh with its edge sets, steel and the section of a plate a x b x h."""
     deck.add("*HEADING", title)
     nid = plate_mesh(deck, a, b, n, n, etype)
-    edge_sets(deck, nid, n, n)
+    edge_sets(deck, nid, n * order(etype), n * order(etype))
     steel(deck)
     deck.add("*SHELL SECTION, ELSET=EALL, MATERIAL=STEEL", fmt(h))
 
@@ -225,11 +264,14 @@ def rhombus_mesh(deck, side, skew_deg, n, etype):
     s = side / n, has id j (n + 1) + i + 1.  Quadrilaterals (i, j), (i+1, j), (i+1, j+1),
     (i, j+1) are counter-clockwise about +z; a triangle deck splits each of them along its short
     diagonal, (i+1, j)-(i, j+1) for a < 90 deg, into two counter-clockwise triangles.  Returns
-    the node id map."""
+    the node id map.  S8R: s8_mesh, the map on the grid of half-elements."""
+    ca, sa = math.cos(math.radians(skew_deg)), math.sin(math.radians(skew_deg))
+    if etype == "s8r":
+        return s8_mesh(deck, n, n, lambda u, v: (side * (u + v * ca), side * v * sa))
+
     def nid(i, j):
         return j * (n + 1) + i + 1
 
-    ca, sa = math.cos(math.radians(skew_deg)), math.sin(math.radians(skew_deg))
     deck.add("*NODE, NSET=NALL")
     for j in range(n + 1):
         for i in range(n + 1):
@@ -278,8 +320,9 @@ def fv15_deck(n, etype):
               "Generated by %s." % GENERATOR)
     d.add("*HEADING", title)
     nid = rhombus_mesh(d, a, skew, n, etype)
-    d.nset("EDGES", sorted({nid(i, j) for i in range(n + 1) for j in range(n + 1)
-                            if i in (0, n) or j in (0, n)}))
+    m = n * order(etype)
+    d.nset("EDGES", sorted({nid(i, j) for i in range(m + 1) for j in range(m + 1)
+                            if i in (0, m) or j in (0, m)}))
     steel(d)
     d.add("*SHELL SECTION, ELSET=EALL, MATERIAL=STEEL", fmt(h),
           "*BOUNDARY", "NALL, 1, 2", "NALL, 6, 6", "EDGES, 3, 5")
@@ -430,6 +473,8 @@ def all_files():
         files["freeplate-%s.inp" % etype] = freeplate_deck(12, 8, etype, 1)
         files["freeplate-fine-%s.inp" % etype] = freeplate_deck(24, 16, etype, 2)
         files["freeplate-finer-%s.inp" % etype] = freeplate_deck(48, 32, etype, 3)
+    for n in (4, 8, 16):
+        files["fv52-%d-s8r.inp" % n] = fv52_deck(n, "s8r", False)
     for etype, meshes in FV15_MESHES.items():
         for n in meshes:
             files["fv15-%d-%s.inp" % (n, etype)] = fv15_deck(n, etype)
@@ -477,7 +522,13 @@ def check_fv15(path, n, etype):
     a, th = FV15_SIDE, math.radians(FV15_SKEW_DEG)
     area = 0.0
     for eid, conn in elems.items():
-        p = [nodes[k] for k in conn]
+        p = [nodes[k] for k in conn[:4]]   # an S8R: its corners (midside nodes checked below)
+        if len(conn) == 8:
+            for j in range(4):
+                mid = [(p[j][k] + p[(j + 1) % 4][k]) / 2.0 for k in range(3)]
+                if math.dist(mid, nodes[conn[4 + j]]) > 1e-9 * a:
+                    fails.append("element %d: midside node %d off its edge's middle"
+                                 % (eid, conn[4 + j]))
         for j in range(len(p)):
             q0, q1, q2 = p[j], p[(j + 1) % len(p)], p[(j + 2) % len(p)]
             turn = (q1[0] - q0[0]) * (q2[1] - q1[1]) - (q1[1] - q0[1]) * (q2[0] - q1[0])
@@ -503,8 +554,9 @@ def check_fv15(path, n, etype):
         return min(abs(s), abs(s - a), abs(t), abs(t - a)) < 1e-9 * a
 
     edges = {k for k, q in nodes.items() if on_side(q[0], q[1])}
-    if nsets.get("EDGES") != edges or len(edges) != 4 * n:
-        fails.append("EDGES is not exactly the %d nodes of the four sides" % (4 * n))
+    if nsets.get("EDGES") != edges or len(edges) != 4 * n * order(etype):
+        fails.append("EDGES is not exactly the %d nodes of the four sides"
+                     % (4 * n * order(etype)))
     if any(q[2] != 0.0 for q in nodes.values()):
         fails.append("a node off the plane z = 0")
     return ["%s: %s" % (os.path.basename(path), f) for f in fails]

@@ -515,24 +515,34 @@ TB_REF_NORMAL = 5.424e-3  # tip deflection, unit load along the root's normal (z
 def twisted_deck(nx, ny, etype):
     """Cantilever twisted 90 degrees from root (width along y) to tip (width along z)."""
     coords, elems = {}, {}
-    nid = lambda i, j: i * (ny + 1) + j + 1
-    for i in range(nx + 1):
-        x = TB_L * i / nx
-        th = 0.5 * math.pi * i / nx
-        for j in range(ny + 1):
-            e = TB_W * (j / ny - 0.5)
+    o = 2 if etype == "s8r" else 1      # node intervals per element side
+    mx, my = nx * o, ny * o
+    nid = lambda i, j: i * (my + 1) + j + 1
+    for i in range(mx + 1):
+        x = TB_L * i / mx
+        th = 0.5 * math.pi * i / mx
+        for j in range(my + 1):
+            if o == 2 and i % 2 == 1 and j % 2 == 1:
+                continue                 # 8-node elements have no centre node
+            e = TB_W * (j / my - 0.5)
             coords[nid(i, j)] = (rounded(x), rounded(e * math.cos(th)), rounded(e * math.sin(th)))
     eid = 1
-    for i in range(nx):
-        for j in range(ny):
-            elems[eid] = (nid(i, j), nid(i + 1, j), nid(i + 1, j + 1), nid(i, j + 1))
+    for i in range(0, mx, o):
+        for j in range(0, my, o):
+            elems[eid] = (nid(i, j), nid(i + o, j), nid(i + o, j + o), nid(i, j + o))
+            if o == 2:
+                elems[eid] += (nid(i + 1, j), nid(i + 2, j + 1), nid(i + 1, j + 2), nid(i, j + 1))
             eid += 1
-    root = [nid(0, j) for j in range(ny + 1)]
-    tip = [nid(nx, j) for j in range(ny + 1)]
-    mon = nid(nx, ny // 2)
-    # consistent distribution of a unit tip load along the tip edge
-    share = {n: 1.0 / ny for n in tip}
-    share[tip[0]] = share[tip[-1]] = 0.5 / ny
+    root = [nid(0, j) for j in range(my + 1) if nid(0, j) in coords]
+    tip = [nid(mx, j) for j in range(my + 1)]
+    mon = nid(mx, my // 2)
+    # consistent distribution of a unit tip load along the tip edge: linear edges 1/2, 1/2 of
+    # each element's share 1/ny; quadratic edges 1/6, 4/6, 1/6
+    share = {n: 0.0 for n in tip}
+    w = (0.5, 0.5) if o == 1 else (1.0 / 6.0, 4.0 / 6.0, 1.0 / 6.0)
+    for j in range(ny):
+        for k, wk in enumerate(w):
+            share[tip[o * j + k]] += wk / ny
     # warping of the first element: distance of its nodes from their mean plane / sqrt(area)
     d = Deck()
     title = "Twisted beam (warped elements), %dx%d, %s" % (nx, ny, ELEMENT_TYPES[etype])
@@ -661,13 +671,14 @@ def all_files():
                 yield name + ".expected.csv", exp
                 yield name + ".stress.csv", st
     for n in SL_MESHES:
-        for etype in ("s4r", "s4", "s3"):
+        for etype in ("s4r", "s4", "s3", "s8r"):
             yield "scordelis-lo-%d-%s.inp" % (n, etype), scordelis_deck(n, etype)
     for n in PC_MESHES:
-        for etype in ("s4r", "s4", "s3"):
+        for etype in ("s4r", "s4", "s3", "s8r"):
             yield "pinched-cylinder-%d-%s.inp" % (n, etype), pinched_deck(n, etype)
-    for etype in ("s4r", "s4"):
+    for etype in ("s4r", "s4", "s8r"):
         yield "twisted-beam-12x2-%s.inp" % etype, twisted_deck(12, 2, etype)
+    yield "twisted-beam-6x1-s8r.inp", twisted_deck(6, 1, "s8r")
     for etype in ("s4r", "s4"):
         yield "composite-strip-%s.inp" % etype, composite_strip_deck(etype)
 

@@ -15,7 +15,7 @@
 void gdr_describe_model(const gdr_input *in, FILE *o)
 {
   const gdr_model *m = in->model;
-  int ntype[GDR_ELEM_NTYPES] = {0, 0, 0};
+  int ntype[GDR_ELEM_NTYPES] = {0};
   for (int e = 0; e < m->nelems; e++) {
     if (m->elems[e].type >= 0 && m->elems[e].type < GDR_ELEM_NTYPES) {
       ntype[m->elems[e].type]++;
@@ -31,7 +31,10 @@ void gdr_describe_model(const gdr_input *in, FILE *o)
   }
   fprintf(o, "model: %d nodes (%d DOF), %d elements (S4R %d, S4 %d", m->nnodes,
           GDR_NDOF * m->nnodes, m->nelems, ntype[GDR_ELEM_S4R], ntype[GDR_ELEM_S4]);
-  fprintf(o, ntype[GDR_ELEM_S3] > 0 ? ", S3 %d)\n" : ")\n", ntype[GDR_ELEM_S3]);
+  if (ntype[GDR_ELEM_S3] > 0) {
+    fprintf(o, ", S3 %d", ntype[GDR_ELEM_S3]);
+  }
+  fprintf(o, ntype[GDR_ELEM_S8R] > 0 ? ", S8R %d)\n" : ")\n", ntype[GDR_ELEM_S8R]);
   if (m->ndiscrete > 0) {
     int nt[6] = {0, 0, 0, 0, 0, 0};
     for (int e = 0; e < m->ndiscrete; e++) {

@@ -166,13 +166,14 @@ static void write_mesh(mo *w, const gdr_model *m)
     }
     for (int e = 0; e < m->nelems; e++) {
       const gdr_element *el = &m->elems[e];
-      if (el->type == t && t == GDR_ELEM_S3) {
-        put(w, "%d, %d, %d, %d\n", el->id, m->nodes[el->node[0]].id, m->nodes[el->node[1]].id,
-            m->nodes[el->node[2]].id);
-      } else if (el->type == t) {
-        put(w, "%d, %d, %d, %d, %d\n", el->id, m->nodes[el->node[0]].id,
-            m->nodes[el->node[1]].id, m->nodes[el->node[2]].id, m->nodes[el->node[3]].id);
+      if (el->type != t) {
+        continue;
       }
+      put(w, "%d", el->id);
+      for (int k = 0; k < gdr_elem_nnodes(t); k++) {
+        put(w, ", %d", m->nodes[el->node[k]].id);
+      }
+      put(w, "\n");
     }
   }
 }

@@ -146,9 +146,22 @@ static int fill_buckets(psg_deckgeom *g)
   return 0;
 }
 
+int psg_linear_shells(const gdr_model *m)
+{
+  for (int e = 0; e < m->nelems; e++) {
+    GDR_CHECK(m->elems[e].type != GDR_ELEM_S8R, GDR_ERR_ARG,
+              "element %d is an S8R: a passage's wheel contact, lanes and deck "
+              "geometry take the linear shells (S4R, S4, S3) only; mesh the bridge "
+              "with them for a passage",
+              m->elems[e].id);
+  }
+  return 0;
+}
+
 int psg_deckgeom_create(const gdr_model *m, const int *elem, int ne, psg_deckgeom *g)
 {
   memset(g, 0, sizeof *g);
+  GDR_CALL(psg_linear_shells(m));
   g->m = m;
   g->elem = elem;
   g->ne = ne;

@@ -27,6 +27,9 @@ typedef struct psg_deckgeom {
 /* The grid of the ne elements elem (borrowed, must outlive g). Errors: GDR_ERR_NOMEM;
  * GDR_ERR_ARG for an element of no plan area (a web seen from above). */
 int psg_deckgeom_create(const gdr_model *m, const int *elem, int ne, psg_deckgeom *g);
+/* GDR_ERR_ARG naming the first S8R of the model: a passage's wheels, lanes and deck geometry
+ * take the linear shells only. */
+int psg_linear_shells(const gdr_model *m);
 void psg_deckgeom_free(psg_deckgeom *g);
 
 /* The element under plan point p (its index in the model), the highest one if several; N: its

@@ -79,6 +79,7 @@ static int cmp_edge(const void *a, const void *b)
 
 static int select_loaded(const gdr_model *m, int elset, gdr_laneload *l)
 {
+  GDR_CALL(psg_linear_shells(m));
   l->loaded = malloc(sizeof(int) * ((size_t)m->nelems + 1));
   GDR_CHECK(l->loaded, GDR_ERR_NOMEM, "lane load: out of memory");
   if (elset >= 0) {

@@ -151,6 +151,59 @@ static void assert_sorted_unique(const gdr_set *s, int limit)
   }
 }
 
+/* TYPE=S8R: the same quads with a node at the middle of every edge, shared by the quads on it;
+ * a node set holding both ends of an edge holds its midside node, and no other. */
+START_TEST(test_box_s8r)
+{
+  gdr_box_params p = gdr_box_params_default(), q = p;
+  char err[256];
+  ck_assert_int_eq(gdr_box_params_set(&p, "TYPE", "S8R", err, sizeof err), 0);
+  ck_assert_int_eq(gdr_box_params_set(&p, "NX", "20", err, sizeof err), 0);
+  ck_assert_int_eq(gdr_box_params_set(&q, "NX", "20", err, sizeof err), 0);
+  gdr_model *m = make(&p), *l = make(&q);
+  ck_assert_int_eq(m->nelems, l->nelems);
+  /* the linear mesh's distinct edges, counted independently: each once as (min, max) */
+  int nedge = 0;
+  for (int e = 0; e < l->nelems; e++) {
+    for (int j = 0; j < 4; j++) {
+      int a = l->elems[e].node[j], b = l->elems[e].node[(j + 1) % 4], dup = 0;
+      for (int f = 0; f < e && !dup; f++) {
+        for (int k = 0; k < 4 && !dup; k++) {
+          int c = l->elems[f].node[k], d = l->elems[f].node[(k + 1) % 4];
+          dup = (c == a && d == b) || (c == b && d == a);
+        }
+      }
+      nedge += !dup;
+    }
+  }
+  ck_assert_int_eq(m->nnodes, l->nnodes + nedge);
+  int ms = gdr_model_find_nset(m, "MIDSPAN");
+  ck_assert_int_ge(ms, 0);
+  unsigned char *in = calloc((size_t)m->nnodes, 1);
+  for (int i = 0; i < m->nsets[ms].n; i++) {
+    in[m->nsets[ms].item[i]] = 1;
+  }
+  for (int e = 0; e < m->nelems; e++) {
+    const gdr_element *el = &m->elems[e];
+    ck_assert_int_eq(el->type, GDR_ELEM_S8R);
+    for (int j = 0; j < 4; j++) {
+      ck_assert_int_eq(el->node[j], l->elems[e].node[j]); /* the corners kept */
+      const double *a = m->nodes[el->node[j]].x, *b = m->nodes[el->node[(j + 1) % 4]].x;
+      const double *c = m->nodes[el->node[4 + j]].x;
+      for (int d = 0; d < 3; d++) {
+        ck_assert_double_eq_tol(c[d], 0.5 * (a[d] + b[d]), 1e-12);
+      }
+      ck_assert_int_eq(in[el->node[4 + j]], in[el->node[j]] && in[el->node[(j + 1) % 4]]);
+    }
+  }
+  free(in);
+  printf("box girder S8R, NX = 20: %d elements, %d nodes (the S4R mesh %d nodes, %d edges)\n",
+         m->nelems, m->nnodes, l->nnodes, nedge);
+  gdr_model_destroy(&m);
+  gdr_model_destroy(&l);
+}
+END_TEST
+
 START_TEST(test_box40_counts)
 {
   gdr_box_params p = gdr_box_params_default();
@@ -779,7 +832,7 @@ START_TEST(test_params_set)
              {"T TOP", "0", "T TOP"},
              {"T CANTILEVER", "-0.1", "T CANTILEVER"},
              {"CANTILEVER", "-1", "CANTILEVER"},
-             {"TYPE", "S8R", "S4R or S4"},
+             {"TYPE", "S9R5", "S4R, S4 or S8R"},
              {"BEARINGS", "ALL", "WEBS or OUTER"},
              {"MAT WEB", "STEEL", "BOX or DECK"},
              {"BOX NU", "0.5", "BOX NU"},
@@ -1899,6 +1952,7 @@ int main(void)
   TCase *tc = tcase_create("core");
   tcase_set_timeout(tc, 60);
   tcase_add_test(tc, test_box40_counts);
+  tcase_add_test(tc, test_box_s8r);
   tcase_add_test(tc, test_connectivity);
   tcase_add_test(tc, test_part_areas);
   tcase_add_test(tc, test_normals);

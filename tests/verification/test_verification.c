@@ -203,11 +203,10 @@ END_TEST
 /* ---- twisted beam (MacNeal & Harder 1985): every element warped by 7.5 deg of twist ----
  * Tip displacement in the load direction, reference 1.754e-3 (load along the root's width)
  * and 5.424e-3 (along the root's normal); MacNeal and Harder grade an element A within 2 %. */
-START_TEST(test_twisted_beam)
+static void twisted_beam(const char *type, const char *mesh, double tol)
 {
-  int type = _i;
   char deck[256];
-  snprintf(deck, sizeof deck, "input/verification/twisted-beam-12x2-%s.inp", elem_name[type]);
+  snprintf(deck, sizeof deck, "input/verification/twisted-beam-%s-%s.inp", mesh, type);
   const char *step1 = run_deck(deck);
   int id = deck_set_first(deck, "MONITOR");
   static const double ref[2] = {1.754e-3, 5.424e-3};
@@ -221,11 +220,16 @@ START_TEST(test_twisted_beam)
     ck_assert_int_ge(r, 0);
     double u = tu_csv_get(&c, r, col[k]);
     tu_csv_free(&c);
-    printf("verification: twisted-beam %s 12x2 load %s: %s = %.6e, ratio to %.4g = %.4f\n",
-           elem_name[type], k == 0 ? "y" : "z", col[k], u, ref[k], u / ref[k]);
-    ck_assert_msg(fabs(u / ref[k] - 1.0) <= 0.02, "twisted beam %s load %d: ratio %.4f",
-                  elem_name[type], k + 1, u / ref[k]);
+    printf("verification: twisted-beam %s %s load %s: %s = %.6e, ratio to %.4g = %.4f\n", type,
+           mesh, k == 0 ? "y" : "z", col[k], u, ref[k], u / ref[k]);
+    ck_assert_msg(fabs(u / ref[k] - 1.0) <= tol, "twisted beam %s %s load %d: ratio %.4f", type,
+                  mesh, k + 1, u / ref[k]);
   }
+}
+
+START_TEST(test_twisted_beam)
+{
+  twisted_beam(elem_name[_i], "12x2", 0.02);
 }
 END_TEST
 
@@ -733,6 +737,93 @@ START_TEST(test_fv15_s3_convergence)
 }
 END_TEST
 
+/* ---- S8R: the roof, the cylinder, the twisted beam, FV52 and FV15 from decks ----
+ * girder's targets for the 8-node shell: Scordelis-Lo 8 x 8 within 1 % of 0.3024, the
+ * pinched cylinder at 16 x 16 at least 0.97, the twisted beam within 2 % (12 x 2 and the
+ * coarser 6 x 1: the same nodes as the 4-node 12 x 2 mesh has elements), FV52 at 8 x 8 with
+ * all eight modes within 1 % of NAFEMS, FV15 at 12 x 12 with all six within 2 %. */
+
+START_TEST(test_scordelis_lo_s8r)
+{
+  double ratio[3];
+  scordelis_series("s8r", ratio);
+  ck_assert_msg(fabs(ratio[1] - 1.0) <= 0.01, "Scordelis-Lo 8x8 S8R ratio %.4f outside 1 %%",
+                ratio[1]);
+  ck_assert_msg(fabs(ratio[2] - 1.0) <= 0.01, "Scordelis-Lo 16x16 S8R ratio %.4f outside 1 %%",
+                ratio[2]);
+}
+END_TEST
+
+START_TEST(test_pinched_cylinder_s8r)
+{
+  pinched_series("s8r", 0.97, 0.99);
+}
+END_TEST
+
+START_TEST(test_twisted_beam_s8r)
+{
+  twisted_beam("s8r", "12x2", 0.02);
+  twisted_beam("s8r", "6x1", 0.02);
+}
+END_TEST
+
+/* FV52 (10 x 10 x 1 m, hard simple support) with S8R at 4, 8, 16: every mode converges from
+ * above, and at 8 x 8 all eight are within 1 % of NAFEMS. */
+START_TEST(test_fv52_s8r)
+{
+  static const double nafems[8] = {45.897, 109.44, 109.44, 167.89, 204.51, 204.51, 256.50, 256.50};
+  static const int n[3] = {4, 8, 16};
+  double f[3][8];
+  for (int l = 0; l < 3; l++) {
+    char deck[256], path[1200];
+    snprintf(deck, sizeof deck, "input/verification/fv52-%d-s8r.inp", n[l]);
+    snprintf(path, sizeof path, "%s/frequencies.csv", run_deck(deck));
+    tu_csv c;
+    ck_assert_int_eq(tu_csv_read(path, &c), 10);
+    for (int k = 0; k < 8; k++) {
+      f[l][k] = tu_csv_get(&c, k, "freq_hz");
+      ck_assert_msg(tu_csv_get(&c, k, "residual") <= 1e-8, "%s mode %d: residual", deck, k + 1);
+    }
+    tu_csv_free(&c);
+  }
+  double worst = 0.0;
+  for (int k = 0; k < 8; k++) {
+    double e = f[1][k] / nafems[k] - 1.0;
+    printf("verification: fv52 s8r mode %d: 4x4 %.4f, 8x8 %.4f (%+.3f %% from NAFEMS %.3f), "
+           "16x16 %.4f Hz\n", k + 1, f[0][k], f[1][k], 100.0 * e, nafems[k], f[2][k]);
+    ck_assert_msg(f[0][k] > f[1][k] && f[1][k] > f[2][k], "fv52 s8r mode %d not from above", k + 1);
+    worst = fmax(worst, fabs(e));
+  }
+  printf("verification: fv52 s8r 8x8 worst |error| of 8 modes %.3f %% (target 1 %%)\n",
+         100.0 * worst);
+  ck_assert_msg(worst <= 0.01, "fv52 s8r 8x8: a mode %.3f %% from NAFEMS", 100.0 * worst);
+}
+END_TEST
+
+START_TEST(test_fv15_s8r)
+{
+  double f[6], g[6];
+  char path[1200];
+  tu_csv c; /* 6 x 6: its modes 2 and 3 come in the other order (not held to the classes) */
+  snprintf(path, sizeof path, "%s/frequencies.csv", run_deck("input/verification/fv15-6-s8r.inp"));
+  ck_assert_int_eq(tu_csv_read(path, &c), 6);
+  for (int k = 0; k < 6; k++) {
+    g[k] = tu_csv_get(&c, k, "freq_hz");
+  }
+  tu_csv_free(&c);
+  fv15_run(12, "s8r", f);
+  double worst = 0.0;
+  for (int k = 0; k < 6; k++) {
+    worst = fmax(worst, fabs(f[k] / FV15_NAFEMS[k] - 1.0));
+    ck_assert_msg(g[k] > f[k], "fv15 s8r mode %d: 6x6 %.5g not above 12x12 %.5g", k + 1, g[k],
+                  f[k]);
+  }
+  printf("verification: fv15 s8r 12x12 worst |error| of 6 modes %.3f %% (target 2 %%)\n",
+         100.0 * worst);
+  ck_assert_msg(worst <= 0.02, "fv15 s8r 12x12: a mode %.3f %% from NAFEMS", 100.0 * worst);
+}
+END_TEST
+
 int main(void)
 {
   Suite *s = suite_create("verification");
@@ -770,6 +861,14 @@ int main(void)
   tcase_add_test(t3, test_fv15_s3);
   tcase_add_test(t3, test_fv15_s3_convergence);
   suite_add_tcase(s, t3);
+  TCase *t8 = tcase_create("s8r");
+  tcase_set_timeout(t8, 300);
+  tcase_add_test(t8, test_scordelis_lo_s8r);
+  tcase_add_test(t8, test_pinched_cylinder_s8r);
+  tcase_add_test(t8, test_twisted_beam_s8r);
+  tcase_add_test(t8, test_fv52_s8r);
+  tcase_add_test(t8, test_fv15_s8r);
+  suite_add_tcase(s, t8);
   Suite *all[] = {s, NULL};
   return tu_run_suites(all);
 }

@@ -64,7 +64,7 @@ SERIES = {
     "thin simply supported plate": ["ssplate-thin-16-s4.inp", "ssplate-thin-32-s4.inp"],
 }
 FINEST_BAND = 0.02
-CLASSES = ["S4, no prescribed rotations", "S4, prescribed rotations", "S4R", "S3",
+CLASSES = ["S4, no prescribed rotations", "S4, prescribed rotations", "S4R", "S3", "S8R",
            "beams, springs, masses"]
 
 
@@ -133,6 +133,8 @@ def boundary_rotations(path):
 
 
 def deck_class(types, rot):
+    if "S8R" in types:
+        return "S8R"
     shells = types & {"S4", "S4R", "S3"}
     if shells - {"S4"}:
         return "S4R" if "S4R" in shells else "S3"

@@ -20,13 +20,24 @@
 #define FREQ_RTOL 1e-8
 #define MAC_MIN 0.999999
 
-/* The frequency step of input/box40.inp alone, refined by f (NX, NAROUND times f), as a file. */
+/* s with the first "from" replaced by "to" in place (s has room for it). */
+static void replace_in(char *s, size_t cap, const char *from, const char *to)
+{
+  char *at = strstr(s, from), buf[4096 + 64];
+  if (at) {
+    snprintf(buf, sizeof buf, "%.*s%s%s", (int)(at - s), s, to, at + strlen(from));
+    snprintf(s, cap, "%s", buf);
+  }
+}
+
+/* The frequency step of input/box40.inp alone, refined by f (NX, NAROUND times f), as a file;
+ * f = 0: meshed with S8R at NX=100, NAROUND=16 (about the S4R mesh's nodes). */
 static const char *box40_deck(int f)
 {
   FILE *in = fopen("input/box40.inp", "r");
   ck_assert_ptr_nonnull(in);
-  static char path[2][512];
-  char *p = path[f > 1];
+  static char path[3][512];
+  char *p = path[f > 1 ? 1 : f == 0 ? 2 : 0];
   snprintf(p, sizeof path[0], "%s/box40-x%d.inp", tu_scratch_dir("slepc"), f);
   FILE *out = fopen(p, "w");
   ck_assert_ptr_nonnull(out);
@@ -42,7 +53,15 @@ static const char *box40_deck(int f)
       continue;
     }
     char *nx = strstr(line, "NX=200"), *na = strstr(line, "NAROUND=24");
-    if (nx && na && f > 1) {
+    if (nx && na && f == 0) {
+      char buf[sizeof line + 64];
+      snprintf(buf, sizeof buf, "%s", line);
+      replace_in(buf, sizeof buf, "NX=200", "NX=100");
+      replace_in(buf, sizeof buf, "NAROUND=24", "NAROUND=16");
+      replace_in(buf, sizeof buf, "TYPE=S4R", "TYPE=S8R");
+      ck_assert_ptr_nonnull(strstr(buf, "TYPE=S8R"));
+      fputs(buf, out);
+    } else if (nx && na && f > 1) {
       char buf[sizeof line + 64];
       *nx = '\0';
       *na = '\0';
@@ -108,10 +127,10 @@ static void compare(int f)
     ck_assert_double_le(tu_rel(rs->total_mass[d], ra->total_mass[d]), 1e-12);
   }
   fprintf(stderr,
-          "box40 x%d on %d rank(s): %d equations, largest frequency difference %.2e, smallest "
+          "box40 %s on %d rank(s): %d equations, largest frequency difference %.2e, smallest "
           "MAC 1 - %.1e, effective masses within %.1e of the total; MUMPS nnz(L) %.4g, %.4g Gflop, "
           "%d solves\n",
-          f, gdr_slepc_ranks(), ra->neq, df, 1.0 - mmin, dp, rs->stats.factor.nnz_l,
+          f == 0 ? "S8R" : f == 1 ? "x1" : "x2", gdr_slepc_ranks(), ra->neq, df, 1.0 - mmin, dp, rs->stats.factor.nnz_l,
           rs->stats.factor.flops / 1e9, rs->stats.n_op);
   ck_assert_double_le(df, FREQ_RTOL);
   ck_assert_double_ge(mmin, MAC_MIN);
@@ -130,6 +149,13 @@ END_TEST
 START_TEST(test_box40_x2)
 {
   compare(2);
+}
+END_TEST
+
+/* The distributed solve on a girder of S8R (48 x 48 element matrices in its padded layout). */
+START_TEST(test_box40_s8r)
+{
+  compare(0);
 }
 END_TEST
 
@@ -153,6 +179,7 @@ int main(void)
   tcase_add_test(tc, test_ranks);
   tcase_add_test(tc, test_box40);
   tcase_add_test(tc, test_box40_x2);
+  tcase_add_test(tc, test_box40_s8r);
   suite_add_tcase(s, tc);
   SRunner *sr = srunner_create(s);
   srunner_set_fork_status(sr, CK_NOFORK);

@@ -12,6 +12,10 @@
 
 /* Shell properties of element e (section thickness, material, model controls). */
 void gdr_assembly_elem_props(const gdr_model *model, int e, gdr_shell_props *p);
+/* Section forces at both ends of discrete element k, a B31, for the nodal displacements u
+ * (6 nnodes): sf[end] = N, V1, V2, T, M1, M2 in its (t, n1, n2) frame (gdr_beam3d_forces).
+ * Failures name the element. */
+int gdr_assembly_beam_forces(const gdr_model *model, int k, const double *u, double sf[2][6]);
 /* Coordinates of element e's nodes. */
 void gdr_assembly_elem_coords(const gdr_model *model, int e, double X[][3]);
 

@@ -186,6 +186,8 @@ typedef struct gdr_outreq {
   int frequency; /* FREQUENCY= [-]: 0 writes nothing, >= 1 every result of the step */
   int src_file, src_line;
   int card; /* its card in the deck (index into deck->cards) */
+  int dset; /* an element card on a set of beams, springs or masses (model->dsets), -1 none:
+               it asks for the section forces of the set's B31 beams */
 } gdr_outreq;
 
 /* SOLVER= of *FREQUENCY: the eigen solver of the step (a girder parameter). */

@@ -15,6 +15,11 @@ typedef struct gdr_outsel {
   int on[GDR_OUT_NDEST][GDR_OUT_NKEYS];
   /* per node (U, RF) or element (S, SF): 1 where a request covers it; NULL: everywhere. Owned. */
   unsigned char *mask[GDR_OUT_NDEST][GDR_OUT_NKEYS];
+  /* the section forces of the B31 beams (a static step's beam_forces.csv): beams_on when the
+   * step has no element requests (every beam) or one names a set of beams (beam: 1 for the
+   * discrete elements of those sets; NULL: every beam). Owned. */
+  int beams_on;
+  unsigned char *beam;
 } gdr_outsel;
 
 /* The selection of step st of model m (every request's set resolved to its members). */
@@ -29,6 +34,12 @@ void gdr_outsel_free(gdr_outsel *sel);
 static inline int gdr_outsel_at(const gdr_outsel *sel, int d, int k, int i)
 {
   return !sel || (sel->on[d][k] && (!sel->mask[d][k] || sel->mask[d][k][i]));
+}
+
+/* 1 if the section forces of discrete element i are written (sel NULL: every beam's). */
+static inline int gdr_outsel_beam(const gdr_outsel *sel, int i)
+{
+  return !sel || (sel->beams_on && (!sel->beam || sel->beam[i]));
 }
 
 /* 1 if key k goes to destination d anywhere. */

@@ -7,6 +7,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "girder/assembly.h"
 #include "girder/csv.h"
 #include "girder/error.h"
 #include "girder/file.h"
@@ -16,7 +17,9 @@
 /* ---- static step ------------------------------------------------------------------------ */
 
 static const char *const step_files[] = {"displacements.csv",  "reactions.csv", "stress.csv",
-                                         "section_forces.csv", "strain.csv",    "result.vtu"};
+                                         "section_forces.csv", "strain.csv",    "result.vtu",
+                                         "beam_forces.csv"};
+enum { FILE_VTU = 5, FILE_BEAMS = 6 };
 #define NSTEP_FILES (sizeof step_files / sizeof step_files[0])
 
 static const char *const surface_name[GDR_NSURF] = {"top", "mid", "bottom"};
@@ -297,11 +300,54 @@ typedef int (*step_writer)(const char *, const gdr_model *, const gdr_static_res
                            const gdr_outsel *);
 
 /* 1 if file k of step_files is written under selection sel */
-static int file_selected(const gdr_outsel *sel, size_t k)
+/* The B31 beams of the model whose section forces the step writes. */
+static int beams_written(const gdr_model *m, const gdr_outsel *sel)
 {
-  static const int key[NSTEP_FILES - 1] = {GDR_OUT_U, GDR_OUT_RF, GDR_OUT_S, GDR_OUT_SF,
-                                           GDR_OUT_E};
-  if (k + 1 < NSTEP_FILES) {
+  int n = 0;
+  for (int k = 0; k < m->ndiscrete; k++) {
+    n += m->discrete[k].type == GDR_DISC_B31 && gdr_outsel_beam(sel, k);
+  }
+  return n;
+}
+
+/* beam_forces.csv: both ends of each B31 in its own frame (t along n1 -> n2, n1, n2 = t x n1),
+ * N > 0 in tension. */
+static int write_beam_forces(const char *path, const gdr_model *m, const gdr_static_result *r,
+                             const gdr_outsel *sel)
+{
+  gdr_csv *w;
+  GDR_CALL(gdr_csv_open(path, "element,end,node,n_n,v1_n,v2_n,t_nm,m1_nm,m2_nm", &w));
+  int rc = 0;
+  for (int k = 0; k < m->ndiscrete; k++) {
+    if (m->discrete[k].type != GDR_DISC_B31 || !gdr_outsel_beam(sel, k)) {
+      continue;
+    }
+    double sf[2][6];
+    GDR_CALL_GOTO(rc, fail, gdr_assembly_beam_forces(m, k, r->u, sf));
+    for (int a = 0; a < 2; a++) {
+      for (int j = 0; j < 6; j++) {
+        sf[a][j] += 0.0; /* -0 (a force the load does not make) written as 0 */
+      }
+      GDR_CALL_GOTO(rc, fail, gdr_csv_int(w, m->discrete[k].id));
+      GDR_CALL_GOTO(rc, fail, gdr_csv_int(w, a + 1));
+      GDR_CALL_GOTO(rc, fail, gdr_csv_int(w, m->nodes[m->discrete[k].node[a]].id));
+      GDR_CALL_GOTO(rc, fail, gdr_csv_doubles(w, 6, sf[a]));
+      GDR_CALL_GOTO(rc, fail, gdr_csv_endrow(w));
+    }
+  }
+  return gdr_csv_close(&w);
+fail:
+  gdr_csv_abort(&w);
+  return rc;
+}
+
+static int file_selected(const gdr_model *m, const gdr_outsel *sel, size_t k)
+{
+  static const int key[FILE_VTU] = {GDR_OUT_U, GDR_OUT_RF, GDR_OUT_S, GDR_OUT_SF, GDR_OUT_E};
+  if (k == FILE_BEAMS) {
+    return beams_written(m, sel) > 0;
+  }
+  if (k < FILE_VTU) {
     return key[k] == GDR_OUT_E ? requested(sel, GDR_OUT_PRINT, GDR_OUT_E)
                                : gdr_outsel_any(sel, GDR_OUT_PRINT, key[k]);
   }
@@ -333,7 +379,8 @@ int gdr_static_write(const char *stepdir, const gdr_model *model, const gdr_stat
   }
   static const step_writer writer[NSTEP_FILES] = {write_displacements, write_reactions,
                                                   write_stress,        write_section,
-                                                  write_strain,        write_vtu};
+                                                  write_strain,        write_vtu,
+                                                  write_beam_forces};
   int created = 0;
   GDR_CALL(gdr_file_mkdir(stepdir, &created));
   int rc = 0;
@@ -344,7 +391,7 @@ int gdr_static_write(const char *stepdir, const gdr_model *model, const gdr_stat
                           "out of memory for paths in %s", stepdir);
       break;
     }
-    if (file_selected(sel, k)) {
+    if (file_selected(model, sel, k)) {
       rc = writer[k](p, model, r, sel);
     } else {
       unlink(p); /* not requested: an earlier run's file would pass for this one's */

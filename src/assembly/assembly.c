@@ -602,6 +602,23 @@ static int discrete_failed(const gdr_model *model, int k, int rc)
                         d->src_line);
 }
 
+int gdr_assembly_beam_forces(const gdr_model *model, int k, const double *u, double sf[2][6])
+{
+  const gdr_discrete *d = &model->discrete[k];
+  GDR_CHECK(d->type == GDR_DISC_B31, GDR_ERR_ARG, "element %d is not a B31 beam", d->id);
+  gdr_beam3d_props b;
+  double X[2][3], ue[12];
+  int rc = beam_props(model, &model->dprops[d->prop], &b);
+  if (rc == 0) {
+    for (int a = 0; a < 2; a++) {
+      memcpy(X[a], model->nodes[d->node[a]].x, sizeof X[a]);
+      memcpy(ue + 6 * a, u + 6 * (size_t)d->node[a], 6 * sizeof(double));
+    }
+    rc = gdr_beam3d_forces((const double(*)[3])X, &b, ue, sf);
+  }
+  return rc < 0 ? discrete_failed(model, k, rc) : 0;
+}
+
 static int assemble(const gdr_model *model, const layout *L, int what, int lumped, int reuse,
                     gdr_csc *A, double *mr, double total[3])
 {

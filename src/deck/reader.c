@@ -1486,7 +1486,7 @@ static int rd_output_request(rd *r, const gdr_deck_card *c)
   GDR_CALL(rd_params_values(r, c, v));
   const char *k = c->keyword;
   gdr_outreq q = {strstr(k, "PRINT") ? GDR_OUT_PRINT : GDR_OUT_FILE, k[0] == 'E', 0, -1, 1,
-                  c->file, c->line, (int)(c - r->deck->cards)};
+                  c->file, c->line, (int)(c - r->deck->cards), -1};
   const gdr_param_value *sv = rd_value(c, v, q.elements ? "ELSET" : "NSET");
   if (sv && sv->given) {
     char name[GDR_NAME_LEN];
@@ -1494,11 +1494,19 @@ static int rd_output_request(rd *r, const gdr_deck_card *c)
                        sv->text, name));
     q.set = set_get(r, q.elements, name, 0);
     if (q.set < 0 && q.elements && dset_get(r, name, 0) >= 0) {
-      /* a set of beams, springs or masses: girder writes no stresses of those, so the request
-       * asks for nothing (and, standing for the step's element requests, for no shell table) */
+      /* a set of beams, springs or masses: the section forces of its B31 beams, no stresses
+       * (and, standing for the step's element requests, no shell table) */
+      q.dset = dset_get(r, name, 0);
+      int nb = 0;
+      for (int i = 0; i < r->m->dsets[q.dset].n; i++) {
+        nb += r->m->discrete[r->m->dsets[q.dset].item[i]].type == GDR_DISC_B31;
+      }
       gdr_deck_warn(r->deck, c->file, c->line, c->keyword,
-                    "element set '%s' holds beams, springs or masses, whose stresses girder does "
-                    "not write: this request writes nothing",
+                    nb > 0 ? "element set '%s' holds beams, springs or masses: this request "
+                             "writes the section forces of its B31 beams (beam_forces.csv of a "
+                             "static step), no stresses"
+                           : "element set '%s' holds springs or masses, whose forces girder "
+                             "does not write: this request writes nothing",
                     name);
       GDR_CALL(request_keys(r, c, &q));
       q.keys = 0;
@@ -1533,7 +1541,7 @@ static int rd_output_section(rd *r, const gdr_deck_card *c)
   const gdr_param_value *fv = rd_value(c, v, "FREQUENCY");
   for (int el = 0; el < 2; el++) {
     gdr_outreq q = {GDR_OUT_FILE, el, every_key(r, el), -1, fv->given ? fv->integer : 1,
-                    c->file, c->line, (int)(c - r->deck->cards)};
+                    c->file, c->line, (int)(c - r->deck->cards), -1};
     GDR_CALL(add_request(r, &q));
   }
   return 0;

@@ -14,6 +14,7 @@ void gdr_outsel_all(gdr_outsel *sel)
       sel->on[d][k] = 1;
     }
   }
+  sel->beams_on = 1;
 }
 
 void gdr_outsel_free(gdr_outsel *sel)
@@ -24,6 +25,8 @@ void gdr_outsel_free(gdr_outsel *sel)
       sel->mask[d][k] = NULL;
     }
   }
+  free(sel->beam);
+  sel->beam = NULL;
 }
 
 /* Request q's members added to key k's mask of its destination (a whole-model request drops
@@ -44,6 +47,33 @@ static int add_members(const gdr_model *m, const gdr_outreq *q, int k, gdr_outse
   }
   for (int i = 0; i < set->n; i++) {
     sel->mask[d][k][set->item[i]] = 1;
+  }
+  return 0;
+}
+
+/* The beams whose section forces are written: every one without element requests, else those
+ * of the requests on sets of beams (none when there are none). */
+static int beam_selection(const gdr_model *m, const gdr_step *st, gdr_outsel *sel)
+{
+  int elements = 0, onbeams = 0;
+  for (int i = 0; i < st->nreq; i++) {
+    elements |= st->req[i].elements;
+    onbeams |= st->req[i].dset >= 0 && st->req[i].frequency != 0;
+  }
+  sel->beams_on = !elements || onbeams;
+  if (!elements || !onbeams) {
+    return 0;
+  }
+  sel->beam = calloc((size_t)m->ndiscrete + 1, 1);
+  GDR_CHECK(sel->beam, GDR_ERR_NOMEM, "out of memory for the output requests");
+  for (int i = 0; i < st->nreq; i++) {
+    const gdr_outreq *q = &st->req[i];
+    if (q->dset < 0 || q->frequency == 0) {
+      continue;
+    }
+    for (int j = 0; j < m->dsets[q->dset].n; j++) {
+      sel->beam[m->dsets[q->dset].item[j]] = 1;
+    }
   }
   return 0;
 }
@@ -79,6 +109,9 @@ int gdr_outsel_build(const gdr_model *m, const gdr_step *st, gdr_outsel *sel)
         sel->mask[d][k] = NULL;
       }
     }
+  }
+  if (rc == 0) {
+    rc = beam_selection(m, st, sel);
   }
   if (rc < 0) {
     gdr_outsel_free(sel);

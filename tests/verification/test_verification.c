@@ -408,6 +408,38 @@ START_TEST(test_beam_rect)
     ck_assert_msg(fabs(got / want[q] - 1) <= 1e-8, "beam-rect case %d: %.9g vs %.9g", q, got,
                   want[q]);
   }
+  /* the section forces (beam_forces.csv): the cantilever's shear P and root moment P L, none
+   * at its tip; the simply supported beam's end shear P / 2 and midspan moment P Ls / 4 */
+  char path[1200];
+  snprintf(path, sizeof path, "%s/beam_forces.csv", step1);
+  tu_csv c;
+  ck_assert_int_eq(tu_csv_read(path, &c), 6);
+  static const double v1[6] = {1, 1, 0.5, 0.5, -0.5, -0.5};
+  const double m2[6] = {L, 0, 0, -Ls / 4, -Ls / 4, 0};
+  for (int r = 0; r < 6; r++) {
+    double v = tu_csv_get(&c, r, "v1_n"), m = tu_csv_get(&c, r, "m2_nm");
+    printf("verification: beam-rect element %g end %g: V1 %.6g N, M2 %.6g N m (P %g N)\n",
+           tu_csv_get(&c, r, "element"), tu_csv_get(&c, r, "end"), v, m, P);
+    ck_assert_msg(fabs(v - v1[r] * P) <= 1e-9 * P && fabs(m - m2[r] * P) <= 1e-9 * P * L,
+                  "beam-rect forces row %d: V1 %.9g, M2 %.9g", r, v, m);
+    ck_assert_double_eq_tol(tu_csv_get(&c, r, "n_n"), 0.0, 1e-9 * P);
+  }
+  tu_csv_free(&c);
+  /* an *EL PRINT on the set SS: its beams only, in the step that gives it and the next */
+  char *text = tu_read_file("input/verification/beam-rect.inp", NULL);
+  char *at = strstr(text, "*END STEP");
+  ck_assert_ptr_nonnull(at);
+  char deck[8192];
+  snprintf(deck, sizeof deck, "%.*s*EL PRINT, ELSET=SS\nSF\n%s", (int)(at - text), text, at);
+  free(text);
+  const char *out = tu_run_deck("beam-forces", tu_scratch_deck("beam-forces", deck));
+  for (int st = 1; st <= 2; st++) {
+    snprintf(path, sizeof path, "%s/step-%d/beam_forces.csv", out, st);
+    ck_assert_int_eq(tu_csv_read(path, &c), 4);
+    ck_assert_int_eq(tu_csv_find_row(&c, 1), -1);
+    ck_assert_int_ge(tu_csv_find_row(&c, 11), 0);
+    tu_csv_free(&c);
+  }
 }
 END_TEST
 

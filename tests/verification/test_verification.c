@@ -72,14 +72,12 @@ static double monitored_uz(const char *deck)
 static const char *elem_name[2] = {"s4r", "s4"};
 
 /* ---- patch tests: every interior node and every element exact ---- */
-static void patch(const char *kind, int type)
+static void patch_of(const char *kind, const char *type)
 {
   char deck[256], exp[256], sexp[256];
-  snprintf(deck, sizeof deck, "input/verification/patch-%s-%s.inp", kind, elem_name[type]);
-  snprintf(exp, sizeof exp, "input/verification/patch-%s-%s.expected.csv", kind,
-           elem_name[type]);
-  snprintf(sexp, sizeof sexp, "input/verification/patch-%s-%s.stress.csv", kind,
-           elem_name[type]);
+  snprintf(deck, sizeof deck, "input/verification/patch-%s-%s.inp", kind, type);
+  snprintf(exp, sizeof exp, "input/verification/patch-%s-%s.expected.csv", kind, type);
+  snprintf(sexp, sizeof sexp, "input/verification/patch-%s-%s.stress.csv", kind, type);
   const char *step = run_deck(deck);
   char path[1200];
   tu_csv u, ue, s, se;
@@ -100,8 +98,8 @@ static void patch(const char *kind, int type)
       err = fmax(err, fabs(tu_csv_get(&u, rr, cols[c]) - tu_csv_get(&ue, r, cols[c])));
     }
   }
-  printf("verification: patch-%s-%s max interior DOF error / max value = %.3g\n", kind,
-         elem_name[type], err / scale);
+  printf("verification: patch-%s-%s max interior DOF error / max value = %.3g\n", kind, type,
+         err / scale);
   ck_assert_msg(err <= 1e-8 * scale, "%s: interior displacement error %.3g (scale %.3g)", deck,
                 err, scale);
   snprintf(path, sizeof path, "%s/stress.csv", step);
@@ -130,13 +128,18 @@ static void patch(const char *kind, int type)
       serr = fmax(serr, fabs(tu_csv_get(&s, r, sc[c]) - tu_csv_get(&se, k, sc[c])));
     }
   }
-  printf("verification: patch-%s-%s max element stress error / max stress = %.3g\n", kind,
-         elem_name[type], serr / smax);
+  printf("verification: patch-%s-%s max element stress error / max stress = %.3g\n", kind, type,
+         serr / smax);
   ck_assert_msg(serr <= 1e-8 * smax, "%s: stress error %.3g (scale %.3g)", deck, serr, smax);
   tu_csv_free(&u);
   tu_csv_free(&ue);
   tu_csv_free(&s);
   tu_csv_free(&se);
+}
+
+static void patch(const char *kind, int type)
+{
+  patch_of(kind, elem_name[type]);
 }
 
 START_TEST(test_patch_membrane) { patch("membrane", _i); }
@@ -775,6 +778,15 @@ END_TEST
  * coarser 6 x 1: the same nodes as the 4-node 12 x 2 mesh has elements), FV52 at 8 x 8 with
  * all eight modes within 1 % of NAFEMS, FV15 at 12 x 12 with all six within 2 %. */
 
+/* The membrane patch with S8R (midside nodes on the five quads' edges): exact. The bending
+ * patch is not, on these general quadrilaterals (docs/elements.md, S8R's known limits). */
+START_TEST(test_patch_membrane_s8r)
+{
+  patch_of("membrane", "s8r");
+  patch_of("membrane-rot", "s8r");
+}
+END_TEST
+
 START_TEST(test_scordelis_lo_s8r)
 {
   double ratio[3];
@@ -895,6 +907,7 @@ int main(void)
   suite_add_tcase(s, t3);
   TCase *t8 = tcase_create("s8r");
   tcase_set_timeout(t8, 300);
+  tcase_add_test(t8, test_patch_membrane_s8r);
   tcase_add_test(t8, test_scordelis_lo_s8r);
   tcase_add_test(t8, test_pinched_cylinder_s8r);
   tcase_add_test(t8, test_twisted_beam_s8r);

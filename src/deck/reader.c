@@ -2351,6 +2351,30 @@ static int check_midside(rd *r, const gdr_element *e)
                             m->nodes[e->node[(k + 1) % 4]].id, t, h);
     }
   }
+  /* the map's Jacobian at the nodes and the centre, against the corners' normal: a midside node
+   * pushed far across the element folds it there, which the Gauss points alone may not see */
+  double d1[3], d2[3], n[3];
+  gdr_sub3(m->nodes[e->node[2]].x, m->nodes[e->node[0]].x, d1);
+  gdr_sub3(m->nodes[e->node[3]].x, m->nodes[e->node[1]].x, d2);
+  gdr_cross3(d1, d2, n);
+  for (int p = 0; p < 9; p++) {
+    double xi = p % 3 - 1.0, eta = p / 3 - 1.0, N[8], dN[8][2], t1[3] = {0}, t2[3] = {0}, c[3];
+    gdr_serendipity8(xi, eta, N, dN);
+    for (int i = 0; i < 8; i++) {
+      for (int d = 0; d < 3; d++) {
+        t1[d] += dN[i][0] * m->nodes[e->node[i]].x[d];
+        t2[d] += dN[i][1] * m->nodes[e->node[i]].x[d];
+      }
+    }
+    gdr_cross3(t1, t2, c);
+    if (gdr_dot3(c, n) <= RD_DEGENERATE_REL * gdr_norm3(t1) * gdr_norm3(t2) * gdr_norm3(n)) {
+      return gdr_deck_error(r->deck, e->src_file, e->src_line, "ELEMENT",
+                            "element %d: its midside nodes fold it (the isoparametric map turns "
+                            "over at natural coordinates (%g, %g)); move them towards the "
+                            "middles of their edges",
+                            e->id, xi, eta);
+    }
+  }
   return 0;
 }
 

@@ -99,7 +99,8 @@ int gdr_shell_node_weights(int type, const double X[][3], double w[GDR_ELEM_MAXN
  * N_i n dA (w_i e3 on a flat element). */
 int gdr_shell_pressure_weights(int type, const double X[][3], double Wp[GDR_ELEM_MAXNODES][3]);
 
-/* Centre strains of the element for global nodal displacements ue (24); S4R / S4 only. */
+/* Centre strains of the element for global nodal displacements ue (24); S4R / S4 only (S3 and
+ * S8R: GDR_ERR_ARG, their strains need the section: gdr_shell3_strain, gdr_shell8_strain). */
 int gdr_shell_strain_at_centre(int type, const double X[4][3], const double *ue,
                                gdr_shell_strain *s);
 

@@ -586,6 +586,7 @@ int gdr_shell_strain_at_centre(int type, const double X[4][3], const double *ue,
                                gdr_shell_strain *s)
 {
   GDR_CHECK(type != GDR_ELEM_S3, GDR_ERR_ARG, "S3 strains need the section (gdr_shell3_strain)");
+  GDR_CHECK(type != GDR_ELEM_S8R, GDR_ERR_ARG, "S8R strains need the section (gdr_shell8_strain)");
   gdr_shell_geom g;
   GDR_CALL(gdr_shell_geom_build(X, &g));
   return centre_strain(type, &g, ue, s);

@@ -2,8 +2,11 @@
  *
  * On this class of virtual machine a first touch of a 4 kB page costs about 12 us, so a
  * 200 MB Cholesky factor spends more time in page faults than in arithmetic. Blocks of at
- * least GDR_MEM_HUGE_MIN bytes are 2 MB aligned and marked MADV_HUGEPAGE, which makes the
- * kernel fault them in 2 MB at a time. Every pointer returned is free()-compatible. */
+ * least GDR_MEM_HUGE_MIN bytes are marked MADV_HUGEPAGE, which makes the kernel fault them in
+ * 2 MB at a time: gdr_mem_alloc's are 2 MB aligned, gdr_mem_calloc's are calloc's (their whole
+ * 2 MB pages marked) and left untouched, so that the zero pages are faulted in by the threads
+ * that first write them rather than by a serial memset. Every pointer returned is
+ * free()-compatible. */
 #ifndef GIRDER_MEMORY_H
 #define GIRDER_MEMORY_H
 

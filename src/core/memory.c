@@ -78,10 +78,22 @@ void *gdr_mem_calloc(size_t n, size_t size)
   if (bytes < GDR_MEM_HUGE_MIN) {
     return calloc(n > 0 ? n : 1, size > 0 ? size : 1);
   }
-  void *p = gdr_mem_alloc(bytes);
-  if (p) {
-    memset(p, 0, bytes);
+  /* calloc, not gdr_mem_alloc and memset: a block above malloc's mmap threshold comes from a
+   * fresh mapping, which calloc knows to be zero and does not touch, so each page is faulted in
+   * (and zeroed by the kernel) by whichever thread first writes it, in parallel, and a page only
+   * ever read is never backed. The whole 2 MB pages inside the block are marked for huge pages
+   * before anything touches them. */
+  void *p = calloc(n, size);
+  if (!p) {
+    return failed();
   }
+#ifdef MADV_HUGEPAGE
+  uintptr_t a = ((uintptr_t)p + GDR_MEM_ALIGN - 1) & ~(uintptr_t)(GDR_MEM_ALIGN - 1);
+  uintptr_t b = ((uintptr_t)p + bytes) & ~(uintptr_t)(GDR_MEM_ALIGN - 1);
+  if (b > a) {
+    (void)madvise((void *)a, b - a, MADV_HUGEPAGE); /* advisory */
+  }
+#endif
   return p;
 }
 

@@ -819,6 +819,45 @@ static int subtract_modal_part(const gdr_modal_result *modes, work *w)
   return 0;
 }
 
+/* The right-hand sides of fields f0 .. f1-1 (their columns of rhs, neq each, zero before). */
+typedef struct fill_job {
+  const gdr_laneload *ll;
+  const int *eq; /* equation of each DOF, -1 where fixed */
+  int neq, f0, f1;
+  double *rhs;
+} fill_job;
+
+static int fill_worker(void *arg)
+{
+  const fill_job *j = arg;
+  const gdr_laneload *ll = j->ll;
+  for (int f = j->f0; f < j->f1; f++) {
+    for (int p = ll->ptr[f]; p < ll->ptr[f + 1]; p++) {
+      int q = j->eq[ll->dof[p]];
+      if (q >= 0) {
+        j->rhs[(size_t)f * j->neq + q] += ll->val[p];
+      }
+    }
+  }
+  return 0;
+}
+
+/* The unit loads of the nf fields into rhs (neq x nf, zero and not yet touched), the fields split
+ * between nthreads threads: each column's loads are summed by one thread in the same order, and
+ * the pages of each thread's columns are faulted in by it. */
+static int fill_loads(const gdr_laneload *ll, const int *eq, int neq, int nf, double *rhs,
+                      int nthreads)
+{
+  fill_job job[GDR_THREADS_MAX];
+  int nt = nthreads < 1 ? 1 : nthreads > GDR_THREADS_MAX ? GDR_THREADS_MAX : nthreads;
+  for (int k = 0; k < nt; k++) {
+    job[k] = (fill_job){ll, eq, neq, (int)((long)nf * k / nt), (int)((long)nf * (k + 1) / nt),
+                        rhs};
+  }
+  GDR_CALL(gdr_threads_run(nt, fill_worker, job, sizeof job[0]));
+  return 0;
+}
+
 /* correction displacement fields r_f = K^-1 g_f - sum_j phi_j G_fj / omega_j^2 */
 static int correction_fields(const gdr_model *m, const gdr_step *step, const gdr_factor_opts *so,
                              const gdr_modal_result *modes, work *w, int *reused)
@@ -834,22 +873,13 @@ static int correction_fields(const gdr_model *m, const gdr_step *step, const gdr
   *reused = kf != fac;
   int neq = map->neq, nf = w->nfield;
   /* the solutions (neq x nf) are expanded to full DOF vectors (nd x nf) in the same block */
-  w->Rd = gdr_mem_alloc(sizeof(double) * (nd * (size_t)nf + 1));
+  /* zero from gdr_mem_calloc, untouched: the loads' threads fault its pages in (a serial memset
+   * of the 812 MB of input/viaduct3.inp's fields took 2 s) */
+  w->Rd = gdr_mem_calloc(nd * (size_t)nf + 1, sizeof(double));
   double *rhs = w->Rd;
-  if (rhs) {
-    memset(rhs, 0, sizeof(double) * (size_t)neq * (size_t)nf);
-  }
   GDR_CHECK_GOTO(rc, done, w->Rd, GDR_ERR_NOMEM, "*PASSAGE: out of memory for %d correction fields",
                  nf);
-  const gdr_laneload *ll = w->ll;
-  for (int f = 0; f < nf; f++) {
-    for (int p = ll->ptr[f]; p < ll->ptr[f + 1]; p++) {
-      int q = map->eq[ll->dof[p]];
-      if (q >= 0) {
-        rhs[(size_t)f * neq + q] += ll->val[p];
-      }
-    }
-  }
+  GDR_CALL_GOTO(rc, done, fill_loads(w->ll, map->eq, neq, nf, rhs, w->nthreads));
   GDR_CALL_GOTO(rc, done, gdr_factor_solve_threads(kf, rhs, rhs, nf, w->nthreads));
   GDR_CALL_GOTO(rc, done, expand_fields(map, nd, nf, w->Rd));
   GDR_CALL_GOTO(rc, done, subtract_modal_part(modes, w));

@@ -23,6 +23,7 @@
 #include "girder/static.h"
 #include "girder/threads.h"
 #include "girder/timing.h"
+#include "core/simd.h"
 #include "deckgeom.h"
 #include "passage_corr.h"
 #include "passage_fatigue.h"
@@ -1207,6 +1208,7 @@ static void tile_begin(const work *w, psg_result *r, int k0, tile_buf *b, tile *
 /* Step n of a tile from the modal part of its live rows col: the correction added, the extremes
  * by value, the squared von Mises stress of each group into j2, element monitors and the frame's
  * stresses. */
+GDR_SIMD_CLONES
 static void tile_step(const psg_spec *sp, const work *w, psg_result *r, const mon_map *mm,
                       const int *frame_of, const tile *t, const tile_buf *b, long n, double *col,
                       double *j2)

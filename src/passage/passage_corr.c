@@ -11,6 +11,7 @@
 #include "girder/memory.h"
 #include "girder/shell.h"
 #include "girder/threads.h"
+#include "core/simd.h"
 
 #define PSG_CORR_CHUNK 16 /* fields evaluated per pass [-] */
 
@@ -52,7 +53,8 @@ static int store_field(psg_corr_part *p, const double *col, int nrow, double tol
 {
   double peak = 0.0;
   for (int r = 0; r < nrow; r++) {
-    peak = fmax(peak, fabs(col[r]));
+    double a = fabs(col[r]);
+    peak = a > peak ? a : peak; /* fmax without the libm call: NaN leaves peak alike */
   }
   double thr = tol * peak;
   size_t v0 = p->nval;
@@ -207,6 +209,7 @@ double psg_corr_at(const psg_corr *c, int f, int r)
   return 0.0;
 }
 
+GDR_SIMD_CLONES
 void psg_corr_axpy(const psg_corr *c, int f, int k, int r0, int nr, double a, double *col)
 {
   const psg_corr_run *run = c->run[f];

@@ -1718,6 +1718,7 @@ int gdr_passage_step_run(const gdr_deck *deck, const gdr_model *model, int step,
   work w;
   memset(&w, 0, sizeof w);
   w.nthreads = solver->workers > 0 ? solver->workers : 1;
+  s->nthreads = w.nthreads;
   w.progress = solver->progress;
   s->sp = malloc(sizeof *s->sp);
   GDR_CHECK_GOTO(rc, done, s->sp, GDR_ERR_NOMEM, "*PASSAGE: out of memory");

@@ -501,6 +501,7 @@ struct gdr_passage_step {
   psg_spec *sp;           /* the parsed step; owned */
   psg_result r;           /* the computed passage (a sweep: its envelope over the cases); owned */
   psg_sweep_result *sw;   /* *PASSAGE SWEEP: its cases; NULL without; owned */
+  int nthreads;           /* threads the step's files are written on (the solver's workers) */
 };
 
 /* Centroid of element e: the mean of its four nodes [m]. */

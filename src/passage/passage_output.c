@@ -4,6 +4,7 @@
  * vehicle position). VTK layout of vtu.h: tensors XX YY ZZ XY YZ XZ, one quad per element in
  * model order. */
 #include <math.h>
+#include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -11,6 +12,7 @@
 #include "girder/error.h"
 #include "girder/shell.h"
 #include "girder/static.h"
+#include "girder/threads.h"
 #include "girder/timing.h"
 #include "girder/vtu.h"
 #include "passage_fatigue.h"
@@ -210,34 +212,69 @@ fail:
   return rc;
 }
 
-/* frame-<k>.vtu and the passage.pvd that lists them with their times (none without frames) */
-static int write_frames(const char *dir, const out_ctx *o, const mesh *g)
+/* The frames' writers: frames taken in turn from *next, each worker with its own work arrays.
+ * Each frame is its own file, written whole by one worker, so the files do not depend on which
+ * worker wrote which (the digests of the run's manifest are kept under a lock, file.c). */
+typedef struct frame_job {
+  const char *dir;
+  const out_ctx *o;
+  const mesh *g;
+  atomic_int *next;
+} frame_job;
+
+static int frame_worker(void *arg)
+{
+  const frame_job *j = arg;
+  const psg_result *r = j->o->r;
+  double *a = malloc(sizeof(double) * 6 * (size_t)j->o->m->nelems);
+  double *u = malloc(sizeof(double) * 3 * (size_t)j->o->m->nnodes);
+  int rc = 0;
+  GDR_CHECK_GOTO(rc, done, a && u, GDR_ERR_NOMEM, "frames: out of memory");
+  char path[4200];
+  for (int f; (f = atomic_fetch_add(j->next, 1)) < r->nframes;) {
+    snprintf(path, sizeof path, "%s/frame-%d.vtu", j->dir, f);
+    GDR_CALL_GOTO(rc, done, write_frame(path, j->o, j->g, f, a, u));
+  }
+done:
+  if (rc < 0) {
+    atomic_store(j->next, r->nframes); /* the other workers stop after their frame */
+  }
+  free(a);
+  free(u);
+  return rc;
+}
+
+/* frame-<k>.vtu, on up to nthreads threads, and the passage.pvd that lists them with their times
+ * (none without frames) */
+static int write_frames(const char *dir, const out_ctx *o, const mesh *g, int nthreads)
 {
   const psg_result *r = o->r;
   if (r->nframes == 0) {
     return 0;
   }
-  double *a = malloc(sizeof(double) * 6 * (size_t)o->m->nelems);
-  double *u = malloc(sizeof(double) * 3 * (size_t)o->m->nnodes);
   double *times = malloc(sizeof(double) * (size_t)r->nframes);
   char(*names)[32] = malloc(sizeof *names * (size_t)r->nframes);
   const char **files = malloc(sizeof(char *) * (size_t)r->nframes);
   int rc = 0;
-  GDR_CHECK_GOTO(rc, done, a && u && times && names && files, GDR_ERR_NOMEM,
-                 "frames: out of memory");
-  char path[4200];
+  GDR_CHECK_GOTO(rc, done, times && names && files, GDR_ERR_NOMEM, "frames: out of memory");
   for (int f = 0; f < r->nframes; f++) {
     snprintf(names[f], sizeof names[f], "frame-%d.vtu", f);
     files[f] = names[f];
     times[f] = r->t[r->frame_it[f]];
-    snprintf(path, sizeof path, "%s/%s", dir, names[f]);
-    GDR_CALL_GOTO(rc, done, write_frame(path, o, g, f, a, u));
   }
+  atomic_int next;
+  atomic_init(&next, 0);
+  int nt = nthreads < 1 ? 1 : nthreads > GDR_THREADS_MAX ? GDR_THREADS_MAX : nthreads;
+  nt = nt > r->nframes ? r->nframes : nt;
+  frame_job job[GDR_THREADS_MAX];
+  for (int k = 0; k < nt; k++) {
+    job[k] = (frame_job){dir, o, g, &next};
+  }
+  GDR_CALL_GOTO(rc, done, gdr_threads_run(nt, frame_worker, job, sizeof job[0]));
+  char path[4200];
   snprintf(path, sizeof path, "%s/passage.pvd", dir);
   GDR_CALL_GOTO(rc, done, gdr_vtu_write_pvd(path, r->nframes, times, files));
 done:
-  free(a);
-  free(u);
   free(times);
   free(names);
   free(files);
@@ -698,7 +735,7 @@ int gdr_passage_step_write(const gdr_passage_step *s, const char *stepdir)
                   psg_fatigue_write(stepdir, s->model, s->sp, &s->r, g.xyz, g.conn, g.eid));
     goto done;
   }
-  GDR_CALL_GOTO(rc, done, write_frames(stepdir, &o, &g));
+  GDR_CALL_GOTO(rc, done, write_frames(stepdir, &o, &g, s->nthreads));
   GDR_CALL_GOTO(rc, done, write_monitors(stepdir, &o));
   if (env) {
     GDR_CALL_GOTO(rc, done,

@@ -11,11 +11,13 @@
  * influence surfaces of the same shell model, evaluated along the vehicles' paths. */
 #include <cblas.h>
 #include <math.h>
+#include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "girder/error.h"
 #include "girder/shell.h"
+#include "girder/threads.h"
 #include "passage_work.h"
 
 /* value of a linear functional (a . phi_j for the modes, a . r_f for the fields) over time */
@@ -93,17 +95,28 @@ static void daf_significance(psg_result *r)
   }
 }
 
-/* the displacements of the frames: phi q plus the correction fields' part */
-static void frame_displacements(const psg_spec *sp, const gdr_modal_result *modes, const work *w,
-                                psg_result *r)
+/* The displacements of the frames: phi q plus the correction fields' part, frame by frame from
+ * *next (each frame computed whole by one worker, so that the values do not depend on which). */
+typedef struct frame_u_job {
+  const psg_spec *sp;
+  const gdr_modal_result *modes;
+  const work *w;
+  psg_result *r;
+  atomic_int *next;
+} frame_u_job;
+
+static int frame_u_worker(void *arg)
 {
+  const frame_u_job *j = arg;
+  const work *w = j->w;
+  psg_result *r = j->r;
   size_t nd = (size_t)w->nd;
-  for (int f = 0; f < r->nframes; f++) {
+  for (int f; (f = atomic_fetch_add(j->next, 1)) < r->nframes;) {
     long n = r->frame_it[f];
     double *u = r->frame_u + (size_t)f * nd;
-    cblas_dgemv(CblasColMajor, CblasNoTrans, (int)nd, w->M, 1.0, modes->phi, (int)nd,
+    cblas_dgemv(CblasColMajor, CblasNoTrans, (int)nd, w->M, 1.0, j->modes->phi, (int)nd,
                 w->Q + (size_t)n * w->M, 1, 0.0, u, 1);
-    if (sp->correction) {
+    if (j->sp->correction) {
       const int *ef = w->ce_f + (size_t)n * 2 * w->nc;
       const double *ec = w->ce_c + (size_t)n * 2 * w->nc;
       for (int e = 0; e < w->ce_n[n]; e++) {
@@ -111,6 +124,22 @@ static void frame_displacements(const psg_spec *sp, const gdr_modal_result *mode
       }
     }
   }
+  return 0;
+}
+
+/* the frames' displacements on the step's worker threads */
+static int frame_displacements(const psg_spec *sp, const gdr_modal_result *modes, const work *w,
+                               psg_result *r)
+{
+  atomic_int next;
+  atomic_init(&next, 0);
+  int nt = w->nthreads < 1 ? 1 : w->nthreads > GDR_THREADS_MAX ? GDR_THREADS_MAX : w->nthreads;
+  frame_u_job job[GDR_THREADS_MAX];
+  for (int k = 0; k < nt; k++) {
+    job[k] = (frame_u_job){sp, modes, w, r, &next};
+  }
+  GDR_CALL(gdr_threads_run(nt, frame_u_worker, job, sizeof job[0]));
+  return 0;
 }
 
 /* the displacement histories of the node monitors, and their DAFs */
@@ -519,7 +548,7 @@ done:
 int psg_histories(const gdr_model *m, const psg_spec *sp, const gdr_modal_result *modes,
                   const gdr_vbi_result *vr, const work *w, psg_result *r, const mon_map *mm)
 {
-  frame_displacements(sp, modes, w, r);
+  GDR_CALL(frame_displacements(sp, modes, w, r));
   functional fn = {malloc(sizeof(double) * (size_t)w->M),
                    calloc((size_t)w->nfield + 1, sizeof(double)),
                    malloc(sizeof(double) * (size_t)w->nt)};

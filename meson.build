@@ -51,9 +51,11 @@ girder_exe = executable('girder', gdr_main, dependencies : girder_dep, install :
 # girder-mpi: the same command with the distributed frequency solve. Its own executable, because
 # linking PETSc, SLEPc and Open MPI costs every start 0.1 s and 26 MiB (measured on
 # girder --version), which the serial command should not pay; eigen_slepc.c's definitions come
-# before libgirder's and replace the stub eigen_slepc_none.c there.
+# before libgirder's and replace the stub eigen_slepc_none.c there, as dist_mpi.c's replace
+# dist.c (the studies' cases over the ranks).
 if have_slepc
   girder_mpi_exe = executable('girder-mpi', gdr_main, 'src/solve/eigen_slepc.c',
+                              'src/core/dist_mpi.c',
                               include_directories : [inc, inc_private],
                               dependencies : [girder_dep] + slepc_deps, install : true)
 endif

@@ -3,7 +3,7 @@
 # core/ under all of them, run/ (reading a deck through every module, the step procedures, the
 # driver) over them and cli/ on top. Add a module to its stage's list.
 gdr_stage_sources = {
-  'core' : ['error.c', 'memory.c', 'progress.c', 'sha256.c', 'threads.c', 'timing.c', 'version.c'],
+  'core' : ['dist.c', 'error.c', 'memory.c', 'progress.c', 'sha256.c', 'threads.c', 'timing.c', 'version.c'],
   'deck' : ['deck.c', 'params.c', 'std_keywords.c', 'reader.c'],
   'model' : ['model.c', 'dofmap.c'],
   'element' : ['shell.c', 'shell_frame.c', 'shell_material.c', 'shell_strain.c', 'elem_util.c',

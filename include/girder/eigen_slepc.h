@@ -27,6 +27,14 @@ int gdr_slepc_available(void);
  * cannot start. */
 int gdr_slepc_start(void);
 
+/* The two halves of gdr_slepc_start: gdr_slepc_init starts MPI, PETSc and SLEPc on every rank
+ * and returns on all of them (each finalises at exit); gdr_slepc_serve then turns every rank
+ * but 0 into a worker of the distributed solves (it does not return there). girder-mpi calls
+ * gdr_slepc_serve only for a deck that asks for the distributed solve; otherwise every rank runs
+ * the deck and shares its studies' cases (dist.h). Both do nothing without SLEPc. */
+int gdr_slepc_init(void);
+void gdr_slepc_serve(void);
+
 /* Number of MPI ranks (1 before gdr_slepc_start or without SLEPc). */
 int gdr_slepc_ranks(void);
 

@@ -7,6 +7,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "girder/dist.h"
 #include "girder/eigen_slepc.h"
 #include "girder/error.h"
 #include "girder/factor.h"
@@ -34,13 +35,8 @@ typedef struct cli {
 
 static int trace; /* --trace: the error chain with source locations */
 
-static int exit_status(int rc)
+static int exit_code(int rc)
 {
-  if (trace) {
-    gdr_error_print_trace(stderr);
-  } else {
-    gdr_error_print(stderr);
-  }
   switch (rc) {
   case GDR_ERR_SINGULAR:
   case GDR_ERR_NOT_CONVERGED:
@@ -49,6 +45,16 @@ static int exit_status(int rc)
   default:
     return 1;
   }
+}
+
+static int exit_status(int rc)
+{
+  if (trace) {
+    gdr_error_print_trace(stderr);
+  } else {
+    gdr_error_print(stderr);
+  }
+  return exit_code(rc);
 }
 
 /* SIGINT / SIGTERM: the run's scratch goes, the previous results stay; exit 128 + signal. Only
@@ -189,9 +195,10 @@ static int cmd_run(int argc, char **argv)
   if (parse(argc, argv, "o,ordering,threads,quiet,", &c) != 0) {
     return 1;
   }
-  /* girder-mpi: MPI starts before the deck is read, so that SOLVER=SLEPC finds every rank; the
-   * ranks other than 0 serve its solves and never return from here */
-  if (gdr_slepc_available() && gdr_slepc_start() < 0) {
+  /* girder-mpi: MPI starts before the deck is read on every rank; every rank runs the deck
+   * and shares its studies' cases (dist.h), or, for a deck with SOLVER=SLEPC, the ranks other
+   * than 0 serve its solves (gdr_run_deck) */
+  if (gdr_slepc_available() && gdr_slepc_init() < 0) {
     return exit_status(GDR_ERR_NUMERIC);
   }
   gdr_mem_tune();
@@ -223,6 +230,9 @@ static int cmd_run(int argc, char **argv)
   int rc = gdr_run_deck(c.deck, &opts);
   gdr_progress_destroy(&pr);
   free(cl);
+  if (rc < 0 && gdr_dist_rank() != 0) { /* every rank has the failure; rank 0 prints it */
+    return exit_code(rc);
+  }
   return rc < 0 ? exit_status(rc) : 0;
 }
 

@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "girder/dist.h"
 #include "girder/error.h"
 #include "girder/progress.h"
 #include "girder/threads.h"
@@ -75,26 +76,26 @@ static int env_alloc(int nrow, sweep_env *e)
   return 0;
 }
 
-/* case k's envelope r into e: a strictly larger maximum (smaller minimum) takes the case, so a
- * tie keeps the earliest case */
-static void env_fold(const psg_result *r, long k, sweep_env *e)
+/* case k's envelope r into e (first: e's first case): a strictly larger maximum (smaller
+ * minimum) takes the case, so a tie keeps the earliest case */
+static void env_fold(const psg_result *r, long k, int first, sweep_env *e)
 {
   for (int i = 0; i < r->nrow; i++) {
-    if (k == 0 || r->env_max[i] > e->mx[i]) {
+    if (first || r->env_max[i] > e->mx[i]) {
       e->mx[i] = r->env_max[i];
       e->imx[i] = (int)k;
     }
-    if (k == 0 || r->env_min[i] < e->mn[i]) {
+    if (first || r->env_min[i] < e->mn[i]) {
       e->mn[i] = r->env_min[i];
       e->imn[i] = (int)k;
     }
   }
   for (int g = 0; g < r->nrow / 6; g++) {
-    if (k == 0 || r->mis_max[g] > e->mis_mx[g]) {
+    if (first || r->mis_max[g] > e->mis_mx[g]) {
       e->mis_mx[g] = r->mis_max[g];
       e->mis_imx[g] = (int)k;
     }
-    if (k == 0 || r->mis_min[g] < e->mis_mn[g]) {
+    if (first || r->mis_min[g] < e->mis_mn[g]) {
       e->mis_mn[g] = r->mis_min[g];
       e->mis_imn[g] = (int)k;
     }
@@ -214,7 +215,7 @@ static int case_row(const psg_spec *cs, const psg_result *r, long k, long group,
   for (int i = 0; i < PSG_NEXTREME; i++) {
     row->t_ex[i] = r->t[r->ex[i].it];
   }
-  if (k == 0) {
+  if (!sw->dafname) { /* the first case of this process */
     sw->ndaf = r->ndaf;
     sw->dafname = malloc(sizeof(psg_daf) * ((size_t)r->ndaf + 1));
     sw->daf = malloc(sizeof(double) * ((size_t)sw->ncase * r->ndaf + 1));
@@ -291,7 +292,7 @@ static int sweep_case_run(const gdr_model *m, const psg_spec *sp, const gdr_moda
   GDR_CALL(psg_result_check(m, r));
   GDR_CALL(case_row(cs, r, k, group, real, sw));
   if (sp->envelope) {
-    env_fold(r, k, e);
+    env_fold(r, k, k == 0, e);
   }
   if (sp->fat.on) {
     GDR_CALL(fatigue_fold(r, k, e));
@@ -329,13 +330,15 @@ typedef struct case_job {
   gdr_progress *progress;
   atomic_long *next;
   atomic_int *failed;
+  long off, stride; /* the cases off, off + stride, ... (this rank's of a distributed sweep) */
 } case_job;
 
 static int case_job_run(void *arg)
 {
   case_job *j = arg;
   const long ncase = j->sw->ncase;
-  for (long k; !atomic_load(j->failed) && (k = atomic_fetch_add(j->next, 1)) < ncase;) {
+  for (long k; !atomic_load(j->failed) &&
+                (k = j->off + j->stride * atomic_fetch_add(j->next, 1)) < ncase;) {
     long group;
     int real;
     const double t0 = gdr_timing_now();
@@ -390,13 +393,25 @@ static void cycles_free(gdr_cycles (*cyc)[PSG_MAXMON], long n)
   free(cyc);
 }
 
-/* cases 1 ... on w->nthreads workers (case 0 ran serially: it sized the rows' tables) */
+/* What a distributed sweep keeps of its cases until rank 0 has folded them (dist.h). */
+typedef struct dist_state {
+  gdr_cycles (*cyc)[PSG_MAXMON]; /* ncase: each case's monitors' cycles */
+  double **fat_damage, **fat_cycles; /* ncase: each case's damage and cycles at the set */
+  long nfat;                     /* counted element surfaces of a case */
+  int nmon;                      /* counted monitors of a case */
+  int *fat_elem, *fat_surf;      /* case 0's counted surfaces */
+} dist_state;
+
+/* the cases after this rank's first (off) on w->nthreads workers: the first ran alone, it
+ * sized the rows' tables; serially (d NULL) the cycles are folded here in case order, in a
+ * distributed sweep they go to d for rank 0's fold */
 static int parallel_cases(const gdr_model *m, const psg_spec *sp, const gdr_modal_result *modes,
                           work *w, psg_result *r, sweep_env *e, psg_sweep_result *sw,
-                          gdr_progress *progress)
+                          gdr_progress *progress, dist_state *d)
 {
   const int nt = w->nthreads > GDR_THREADS_MAX ? GDR_THREADS_MAX : w->nthreads;
-  gdr_cycles(*cyc)[PSG_MAXMON] = calloc((size_t)sw->ncase, sizeof *cyc);
+  const long off = d ? gdr_dist_rank() : 0, stride = d ? gdr_dist_size() : 1;
+  gdr_cycles(*cyc)[PSG_MAXMON] = d ? d->cyc : calloc((size_t)sw->ncase, sizeof *cyc);
   case_job *job = calloc((size_t)nt, sizeof *job);
   int rc = 0;
   GDR_CHECK_GOTO(rc, done, cyc && job, GDR_ERR_NOMEM, "*PASSAGE: out of memory for the cases");
@@ -405,42 +420,373 @@ static int parallel_cases(const gdr_model *m, const psg_spec *sp, const gdr_moda
   atomic_init(&next, 1);
   atomic_init(&failed, 0);
   for (int t = 0; t < nt; t++) {
-    job[t] = (case_job){m,   sp, modes,    *w,    *r,     malloc(sizeof(psg_spec)),
-                        cyc, sw, progress, &next, &failed};
+    job[t] = (case_job){m,        sp,    modes,   *w,  *r,    malloc(sizeof(psg_spec)), cyc, sw,
+                        progress, &next, &failed, off, stride};
     job[t].w.progress = NULL;
     GDR_CHECK_GOTO(rc, done, job[t].cs, GDR_ERR_NOMEM, "*PASSAGE: out of memory");
   }
   GDR_CALL_GOTO(rc, done, gdr_threads_run(nt, case_job_run, job, sizeof job[0]));
-  GDR_CALL_GOTO(rc, done, fold_in_order(sp, cyc, e, sw));
+  if (!d) {
+    GDR_CALL_GOTO(rc, done, fold_in_order(sp, cyc, e, sw));
+  }
 done:
   for (int t = 0; job && t < nt; t++) {
     free(job[t].cs);
   }
   free(job);
-  cycles_free(cyc, sw->ncase);
+  if (!d) {
+    cycles_free(cyc, sw->ncase);
+  }
   return rc;
 }
 
-/* every case in turn, or (ENVELOPE=NO, several threads) case 0 and then the others in parallel */
+/* a distributed sweep's case k on the set-up in w and r (first: this rank's first case): its
+ * row and its part of this rank's envelope; its damage and cycles kept in d */
+static int dist_case_run(const gdr_model *m, const psg_spec *sp, const gdr_modal_result *modes,
+                         long k, int first, psg_spec *cs, work *w, psg_result *r, sweep_env *e,
+                         psg_sweep_result *sw, dist_state *d)
+{
+  long group;
+  int real;
+  double t0 = gdr_timing_now();
+  psg_case_of(sp, k, cs, &group, &real);
+  GDR_CALL(psg_crossing(m, cs, modes, w, r));
+  psg_summarise(m, cs, r);
+  GDR_CALL(psg_result_check(m, r));
+  GDR_CALL(case_row(cs, r, k, group, real, sw));
+  if (sp->envelope) {
+    env_fold(r, k, first, e);
+  }
+  d->nfat = r->nfat;
+  d->nmon = r->nfat_mon;
+  const size_t n = (size_t)r->nfat + 1;
+  d->fat_damage[k] = malloc(sizeof(double) * n);
+  d->fat_cycles[k] = malloc(sizeof(double) * n);
+  GDR_CHECK(d->fat_damage[k] && d->fat_cycles[k], GDR_ERR_NOMEM,
+            "*PASSAGE SWEEP: out of memory for the damage of %ld element surfaces", r->nfat);
+  if (r->nfat > 0) {
+    memcpy(d->fat_damage[k], r->fat_damage, sizeof(double) * (size_t)r->nfat);
+    memcpy(d->fat_cycles[k], r->fat_cycles, sizeof(double) * (size_t)r->nfat);
+  }
+  if (k == 0 && r->nfat > 0) {
+    d->fat_elem = malloc(sizeof(int) * n);
+    d->fat_surf = malloc(sizeof(int) * n);
+    GDR_CHECK(d->fat_elem && d->fat_surf, GDR_ERR_NOMEM, "*PASSAGE SWEEP: out of memory");
+    memcpy(d->fat_elem, r->fat_elem, sizeof(int) * (size_t)r->nfat);
+    memcpy(d->fat_surf, r->fat_surf, sizeof(int) * (size_t)r->nfat);
+  }
+  for (int q = 0; q < r->nfat_mon; q++) {
+    d->cyc[k][q] = r->mon_cycles[q];
+    memset(&r->mon_cycles[q], 0, sizeof r->mon_cycles[q]);
+  }
+  psg_crossing_free(w, r);
+  sw->row[k].wall_s = gdr_timing_now() - t0;
+  return 0;
+}
+
+/* every case in turn, or (ENVELOPE=NO, several threads) the first and then the others in
+ * parallel; with d, this rank's cases of a distributed sweep (k mod ranks = rank) */
 static int run_cases(const gdr_model *m, const psg_spec *sp, const gdr_modal_result *modes,
                      psg_spec *cs, work *w, psg_result *r, sweep_env *e, psg_sweep_result *sw,
-                     gdr_progress *progress)
+                     gdr_progress *progress, dist_state *d)
 {
   const long ncase = sw->ncase;
+  const long off = d ? gdr_dist_rank() : 0, stride = d ? gdr_dist_size() : 1;
   /* the damage of an element set is summed in case order: those crossings run in turn, each
    * on the run's threads */
   const int parallel = !sp->envelope && !psg_fat_set(sp) && w->nthreads > 1 && ncase > 2;
-  for (long k = 0; k < (parallel ? 1 : ncase); k++) {
-    int rc = sweep_case_run(m, sp, modes, k, cs, w, r, e, sw);
+  for (long k = off; k < ncase && (!parallel || k == off); k += stride) {
+    int rc = d ? dist_case_run(m, sp, modes, k, k == off, cs, w, r, e, sw, d)
+               : sweep_case_run(m, sp, modes, k, cs, w, r, e, sw);
     if (rc < 0) {
       return case_failed(rc, sp, cs, k, ncase);
     }
     gdr_progress_add(progress, 1);
   }
   if (parallel) {
-    GDR_CALL(parallel_cases(m, sp, modes, w, r, e, sw, progress));
+    GDR_CALL(parallel_cases(m, sp, modes, w, r, e, sw, progress, d));
   }
   return 0;
+}
+
+/* ---- a distributed sweep's cases to rank 0 ---- */
+
+/* a growing byte buffer for one message */
+typedef struct wbuf {
+  char *p;
+  size_t n, cap;
+  int failed;
+} wbuf;
+
+static void put(wbuf *b, const void *x, size_t n)
+{
+  if (b->failed || n == 0) {
+    return;
+  }
+  if (b->n + n > b->cap) {
+    size_t cap = 2 * (b->n + n) + 256;
+    char *q = realloc(b->p, cap);
+    if (!q) {
+      b->failed = 1;
+      return;
+    }
+    b->p = q;
+    b->cap = cap;
+  }
+  memcpy(b->p + b->n, x, n);
+  b->n += n;
+}
+
+/* the next n bytes of a message at *p (before end) into x */
+static int get(const char **p, const char *end, void *x, size_t n)
+{
+  GDR_CHECK((size_t)(end - *p) >= n, GDR_ERR_IO,
+            "*PASSAGE SWEEP: a rank's message is %zu bytes short", n - (size_t)(end - *p));
+  memcpy(x, *p, n);
+  *p += n;
+  return 0;
+}
+
+/* case k as it goes to rank 0: its row, DAFs, damage, cycles */
+static void pack_case(const psg_sweep_result *sw, const dist_state *d, long k, wbuf *b)
+{
+  put(b, &sw->row[k], sizeof sw->row[k]);
+  put(b, &sw->ndaf, sizeof sw->ndaf);
+  put(b, sw->daf + (size_t)k * sw->ndaf, sizeof(double) * (size_t)sw->ndaf);
+  put(b, sw->dyn + (size_t)k * sw->ndaf, sizeof(double) * (size_t)sw->ndaf);
+  const long nfat = d->fat_damage[k] ? d->nfat : 0;
+  put(b, &nfat, sizeof nfat);
+  put(b, d->fat_damage[k], sizeof(double) * (size_t)nfat);
+  put(b, d->fat_cycles[k], sizeof(double) * (size_t)nfat);
+  put(b, &d->nmon, sizeof d->nmon);
+  for (int q = 0; q < d->nmon; q++) {
+    const gdr_cycles *c = &d->cyc[k][q];
+    put(b, &c->n, sizeof c->n);
+    put(b, c->range, sizeof(double) * (size_t)c->n);
+    put(b, c->mean, sizeof(double) * (size_t)c->n);
+    put(b, c->count, sizeof(double) * (size_t)c->n);
+  }
+}
+
+static int unpack_case(const char *p, const char *end, long k, psg_sweep_result *sw,
+                       dist_state *d)
+{
+  int ndaf = 0;
+  GDR_CALL(get(&p, end, &sw->row[k], sizeof sw->row[k]));
+  GDR_CALL(get(&p, end, &ndaf, sizeof ndaf));
+  GDR_CHECK(ndaf == sw->ndaf, GDR_ERR_IO, "*PASSAGE SWEEP: case %ld has %d DAFs, case 1 %d",
+            k + 1, ndaf, sw->ndaf);
+  GDR_CALL(get(&p, end, sw->daf + (size_t)k * ndaf, sizeof(double) * (size_t)ndaf));
+  GDR_CALL(get(&p, end, sw->dyn + (size_t)k * ndaf, sizeof(double) * (size_t)ndaf));
+  long nfat = 0;
+  GDR_CALL(get(&p, end, &nfat, sizeof nfat));
+  d->fat_damage[k] = malloc(sizeof(double) * ((size_t)nfat + 1));
+  d->fat_cycles[k] = malloc(sizeof(double) * ((size_t)nfat + 1));
+  GDR_CHECK(d->fat_damage[k] && d->fat_cycles[k], GDR_ERR_NOMEM, "*PASSAGE SWEEP: out of memory");
+  GDR_CALL(get(&p, end, d->fat_damage[k], sizeof(double) * (size_t)nfat));
+  GDR_CALL(get(&p, end, d->fat_cycles[k], sizeof(double) * (size_t)nfat));
+  int nmon = 0;
+  GDR_CALL(get(&p, end, &nmon, sizeof nmon));
+  for (int q = 0; q < nmon && q < PSG_MAXMON; q++) {
+    gdr_cycles *c = &d->cyc[k][q];
+    GDR_CALL(get(&p, end, &c->n, sizeof c->n));
+    double **a[3] = {&c->range, &c->mean, &c->count};
+    for (int i = 0; i < 3; i++) {
+      *a[i] = malloc(sizeof(double) * ((size_t)c->n + 1));
+      GDR_CHECK(*a[i], GDR_ERR_NOMEM, "*PASSAGE SWEEP: out of memory for %ld cycles", c->n);
+      GDR_CALL(get(&p, end, *a[i], sizeof(double) * (size_t)c->n));
+    }
+    c->cap = c->n;
+  }
+  return 0;
+}
+
+/* this rank's envelope (cases: how many it folded) as it goes to rank 0 */
+static void pack_env(const sweep_env *e, int nrow, long cases, wbuf *b)
+{
+  const size_t n = (size_t)nrow, ng = n / 6;
+  put(b, &cases, sizeof cases);
+  put(b, e->mx, sizeof(double) * n);
+  put(b, e->mn, sizeof(double) * n);
+  put(b, e->imx, sizeof(int) * n);
+  put(b, e->imn, sizeof(int) * n);
+  put(b, e->mis_mx, sizeof(double) * ng);
+  put(b, e->mis_mn, sizeof(double) * ng);
+  put(b, e->mis_imx, sizeof(int) * ng);
+  put(b, e->mis_imn, sizeof(int) * ng);
+}
+
+/* value v of case i into (*x, *ix) where it is larger (sign 1) or smaller (-1), or equal from
+ * an earlier case: the serial fold's result, whatever the order of the merges */
+static void merge1(double v, int i, int sign, double *x, int *ix)
+{
+  if (sign * v > sign * *x || (v == *x && i < *ix)) {
+    *x = v;
+    *ix = i;
+  }
+}
+
+/* another rank's envelope (message p ... end) merged into e */
+static int merge_env(const char *p, const char *end, int nrow, sweep_env *e)
+{
+  const size_t n = (size_t)nrow, ng = n / 6;
+  long cases = 0;
+  GDR_CALL(get(&p, end, &cases, sizeof cases));
+  GDR_CHECK((size_t)(end - p) == n * 2 * (sizeof(double) + sizeof(int)) +
+                                     ng * 2 * (sizeof(double) + sizeof(int)),
+            GDR_ERR_IO, "*PASSAGE SWEEP: a rank's envelope has the wrong size");
+  if (cases == 0) {
+    return 0;
+  }
+  const double *mx = (const double *)p, *mn = mx + n;
+  const int *imx = (const int *)(mn + n), *imn = imx + n;
+  const double *gmx = (const double *)(imn + n), *gmn = gmx + ng;
+  const int *gimx = (const int *)(gmn + ng), *gimn = gimx + ng;
+  for (size_t i = 0; i < n; i++) { /* memcpy: the message need not be aligned for doubles */
+    double a, b;
+    int ia, ib;
+    memcpy(&a, mx + i, sizeof a);
+    memcpy(&b, mn + i, sizeof b);
+    memcpy(&ia, imx + i, sizeof ia);
+    memcpy(&ib, imn + i, sizeof ib);
+    merge1(a, ia, 1, &e->mx[i], &e->imx[i]);
+    merge1(b, ib, -1, &e->mn[i], &e->imn[i]);
+  }
+  for (size_t g = 0; g < ng; g++) {
+    double a, b;
+    int ia, ib;
+    memcpy(&a, gmx + g, sizeof a);
+    memcpy(&b, gmn + g, sizeof b);
+    memcpy(&ia, gimx + g, sizeof ia);
+    memcpy(&ib, gimn + g, sizeof ib);
+    merge1(a, ia, 1, &e->mis_mx[g], &e->mis_imx[g]);
+    merge1(b, ib, -1, &e->mis_mn[g], &e->mis_imn[g]);
+  }
+  return 0;
+}
+
+/* rank r > 0: its cases in case order, then its envelope */
+static int send_cases(const psg_spec *sp, int nrow, const sweep_env *e, const psg_sweep_result *sw,
+                      const dist_state *d)
+{
+  const long rank = gdr_dist_rank(), size = gdr_dist_size();
+  long mine = 0;
+  for (long k = rank; k < sw->ncase; k += size, mine++) {
+    wbuf b = {NULL, 0, 0, 0};
+    pack_case(sw, d, k, &b);
+    int rc = b.failed ? gdr_error_push(GDR_ERR_NOMEM, __func__, __FILE__, __LINE__,
+                                       "*PASSAGE SWEEP: out of memory for case %ld", k + 1)
+                      : gdr_dist_send(b.p, b.n);
+    free(b.p);
+    GDR_CALL(rc);
+  }
+  if (sp->envelope) {
+    wbuf b = {NULL, 0, 0, 0};
+    pack_env(e, nrow, mine, &b);
+    int rc = b.failed ? gdr_error_push(GDR_ERR_NOMEM, __func__, __FILE__, __LINE__,
+                                       "*PASSAGE SWEEP: out of memory for the envelope")
+                      : gdr_dist_send(b.p, b.n);
+    free(b.p);
+    GDR_CALL(rc);
+  }
+  return 0;
+}
+
+/* rank 0: the other ranks' cases and envelopes, then every case's damage and cycles folded in
+ * case order, as the serial sweep folds them */
+static int collect_cases(const psg_spec *sp, int nrow, sweep_env *e, psg_sweep_result *sw,
+                         dist_state *d)
+{
+  const int size = gdr_dist_size();
+  for (long k = 0; k < sw->ncase; k++) {
+    if (k % size != 0) {
+      void *buf;
+      size_t n;
+      GDR_CALL(gdr_dist_recv((int)(k % size), &buf, &n));
+      int rc = unpack_case(buf, (const char *)buf + n, k, sw, d);
+      free(buf);
+      GDR_CALL(rc);
+    }
+  }
+  for (int p = 1; p < size && sp->envelope; p++) {
+    void *buf;
+    size_t n;
+    GDR_CALL(gdr_dist_recv(p, &buf, &n));
+    int rc = merge_env(buf, (const char *)buf + n, nrow, e);
+    free(buf);
+    GDR_CALL(rc);
+  }
+  psg_result *v = calloc(1, sizeof *v);
+  GDR_CHECK(v, GDR_ERR_NOMEM, "*PASSAGE SWEEP: out of memory");
+  int rc = 0;
+  for (long k = 0; k < sw->ncase && sp->fat.on && rc == 0; k++) {
+    v->nfat = d->nfat;
+    v->fat_elem = d->fat_elem;
+    v->fat_surf = d->fat_surf;
+    v->fat_damage = d->fat_damage[k];
+    v->fat_cycles = d->fat_cycles[k];
+    v->nfat_mon = d->nmon;
+    for (int q = 0; q < d->nmon; q++) {
+      v->mon_damage[q] = sw->row[k].mon_damage[q];
+      v->mon_cycles[q] = d->cyc[k][q];
+    }
+    rc = fatigue_fold(v, k, e);
+    if (rc == 0 && psg_by_type(sp)) {
+      rc = fatigue_by_type(sp, v, k, sw);
+    }
+  }
+  free(v);
+  return rc;
+}
+
+static void dist_free(dist_state *d, long ncase)
+{
+  for (long k = 0; k < ncase; k++) {
+    if (d->fat_damage) {
+      free(d->fat_damage[k]);
+    }
+    if (d->fat_cycles) {
+      free(d->fat_cycles[k]);
+    }
+  }
+  free(d->fat_damage);
+  free(d->fat_cycles);
+  free(d->fat_elem);
+  free(d->fat_surf);
+  cycles_free(d->cyc, ncase);
+  memset(d, 0, sizeof *d);
+}
+
+/* the cases over the ranks (gdr_dist_size() > 1): each rank its own, the ranks agree on their
+ * status (a failed case ends every rank with its message), rank 0 gathers and folds */
+static int dist_cases(const gdr_model *m, const psg_spec *sp, const gdr_modal_result *modes,
+                      psg_spec *cs, work *w, psg_result *r, sweep_env *e, psg_sweep_result *sw,
+                      gdr_progress *progress)
+{
+  const long ncase = sw->ncase;
+  const int nrow = r->nrow;
+  dist_state d;
+  memset(&d, 0, sizeof d);
+  d.cyc = calloc((size_t)ncase, sizeof *d.cyc);
+  d.fat_damage = calloc((size_t)ncase, sizeof *d.fat_damage);
+  d.fat_cycles = calloc((size_t)ncase, sizeof *d.fat_cycles);
+  int rc = d.cyc && d.fat_damage && d.fat_cycles
+               ? 0
+               : gdr_error_push(GDR_ERR_NOMEM, __func__, __FILE__, __LINE__,
+                                "*PASSAGE SWEEP: out of memory for %ld cases", ncase);
+  if (rc == 0) {
+    rc = run_cases(m, sp, modes, cs, w, r, e, sw, progress, &d);
+  }
+  rc = gdr_dist_agree(rc);
+  if (rc == 0) { /* from here the ranks are in one exchange: a failure ends the job */
+    rc = gdr_dist_rank() == 0 ? collect_cases(sp, nrow, e, sw, &d)
+                              : send_cases(sp, nrow, e, sw, &d);
+    if (rc < 0) {
+      gdr_dist_abort(rc);
+    }
+  }
+  dist_free(&d, ncase);
+  return rc;
 }
 
 int psg_sweep_run(const gdr_model *m, const psg_spec *sp, const gdr_modal_result *modes, work *w,
@@ -465,7 +811,8 @@ int psg_sweep_run(const gdr_model *m, const psg_spec *sp, const gdr_modal_result
   w->progress = NULL; /* the crossings' own phases stay quiet under the sweep's */
   gdr_progress_begin(progress, sp->stream.on ? "traffic: lorries" : "passage sweep: crossings",
                      ncase);
-  rc = run_cases(m, sp, modes, cs, w, r, &e, sw, progress);
+  rc = gdr_dist_size() > 1 ? dist_cases(m, sp, modes, cs, w, r, &e, sw, progress)
+                            : run_cases(m, sp, modes, cs, w, r, &e, sw, progress, NULL);
   gdr_progress_end(progress);
   w->progress = progress;
   sw->t_cases = gdr_timing_now() - t0;

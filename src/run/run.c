@@ -2,13 +2,17 @@
  * -> result directories, with a summary of sizes, phase times and peak memory. Data flows one
  * way; nothing is written before the whole deck has been read and checked, and the results go
  * into a scratch directory that replaces the output directory only when every step succeeded
- * (resultdir.h), with run.json (manifest.h) written last. */
+ * (resultdir.h), with run.json (manifest.h) written last. In girder-mpi every rank runs the deck
+ * (studies share their cases, dist.h) and rank 0 alone writes and reports; the ranks agree on
+ * each step's status, so that a failure on one rank ends every rank with its message. */
 #include "girder/run.h"
 
 #include <stdlib.h>
 #include <string.h>
 #include <sys/time.h>
 
+#include "girder/dist.h"
+#include "girder/eigen_slepc.h"
 #include "girder/error.h"
 #include "girder/factor.h"
 #include "girder/file.h"
@@ -51,7 +55,8 @@ static double epoch_now(void)
 
 /* Run step k through its procedure: files into root/step-<k> (the scratch), shown to the user
  * as shown/step-<k>. A frequency step's result goes to kept[k] while a later step takes its
- * modes. */
+ * modes. Rank 0 alone writes and reports (root NULL on the others); the ranks agree on the
+ * status after the run and after the writing. */
 static int run_step(const gdr_input *in, int k, const char *root, const char *shown,
                     const gdr_run_opts *opts, gdr_modal_result **kept)
 {
@@ -62,7 +67,7 @@ static int run_step(const gdr_input *in, int k, const char *root, const char *sh
             "%s:%d: step %d (%s): this procedure is not available in this build",
             model->files[step->src_file], step->src_line, k + 1, step->name);
   char stepdir[4400], shown_dir[4400], what[256];
-  snprintf(stepdir, sizeof stepdir, "%s/step-%d", root, k + 1);
+  snprintf(stepdir, sizeof stepdir, "%s/step-%d", root ? root : "", k + 1);
   snprintf(shown_dir, sizeof shown_dir, "%s/step-%d", shown, k + 1);
   gdr_procedure_describe(in, k, what, sizeof what);
   if (opts->log) {
@@ -75,16 +80,25 @@ static int run_step(const gdr_input *in, int k, const char *root, const char *sh
   char phase[300];
   snprintf(phase, sizeof phase, "step %d (%s)", k + 1, step->name);
   gdr_progress_begin(opts->solve.progress, phase, 0);
-  GDR_CALL_MSG_GOTO(rc, done, p->run(&ctx, &result), "step %d (%s), %s", k + 1, step->name,
-                    p->title);
-  GDR_CALL_GOTO(rc, done, gdr_file_mkdir(stepdir, NULL));
-  snprintf(phase, sizeof phase, "step %d (%s): writing the results", k + 1, step->name);
-  gdr_progress_begin(opts->solve.progress, phase, 0);
-  double t0 = gdr_timing_now();
-  GDR_CALL_MSG_GOTO(rc, done, p->write(&ctx, result, stepdir), "step %d (%s), %s", k + 1,
-                    step->name, p->title);
-  double t_write = gdr_timing_now() - t0;
-  gdr_progress_end(opts->solve.progress);
+  rc = p->run(&ctx, &result);
+  if (rc < 0) {
+    gdr_error_push(rc, __func__, __FILE__, __LINE__, "step %d (%s), %s", k + 1, step->name,
+                   p->title);
+  }
+  GDR_CALL_GOTO(rc, done, gdr_dist_agree(rc));
+  double t_write = 0.0;
+  if (root) {
+    GDR_CALL_GOTO(rc, written, gdr_file_mkdir(stepdir, NULL));
+    snprintf(phase, sizeof phase, "step %d (%s): writing the results", k + 1, step->name);
+    gdr_progress_begin(opts->solve.progress, phase, 0);
+    double t0 = gdr_timing_now();
+    GDR_CALL_MSG_GOTO(rc, written, p->write(&ctx, result, stepdir), "step %d (%s), %s", k + 1,
+                      step->name, p->title);
+    t_write = gdr_timing_now() - t0;
+    gdr_progress_end(opts->solve.progress);
+  }
+written:
+  GDR_CALL_GOTO(rc, done, gdr_dist_agree(rc));
   if (opts->log) {
     p->report(&ctx, result, t_write, shown_dir, opts->log);
   }
@@ -152,13 +166,17 @@ static int run_steps(const gdr_input *in, const char *outdir, const gdr_run_opts
                      double t_start)
 {
   const gdr_model *model = in->model;
+  const int writer = gdr_dist_rank() == 0;
   gdr_resultdir *rd = NULL;
   gdr_modal_result **kept = calloc((size_t)model->nsteps, sizeof *kept);
-  GDR_CHECK(kept, GDR_ERR_NOMEM, "out of memory");
-  int rc = 0;
-  GDR_CALL_GOTO(rc, done, gdr_resultdir_begin(outdir, &rd));
+  int rc = kept ? 0 : gdr_error_push(GDR_ERR_NOMEM, __func__, __FILE__, __LINE__, "out of memory");
+  if (rc == 0 && writer) {
+    rc = gdr_resultdir_begin(outdir, &rd);
+  }
+  GDR_CALL_GOTO(rc, done, gdr_dist_agree(rc));
   for (int k = 0; k < model->nsteps; k++) {
-    GDR_CALL_GOTO(rc, done, run_step(in, k, gdr_resultdir_path(rd), outdir, opts, kept));
+    GDR_CALL_GOTO(rc, done,
+                  run_step(in, k, writer ? gdr_resultdir_path(rd) : NULL, outdir, opts, kept));
     /* modes no later step takes are memory (a factor of K is GBs on fine meshes) given back */
     for (int i = 0; i <= k; i++) {
       if (kept[i] && !gdr_procedure_modes_needed(in, i, k)) {
@@ -166,35 +184,68 @@ static int run_steps(const gdr_input *in, const char *outdir, const gdr_run_opts
       }
     }
   }
-  GDR_CALL_GOTO(rc, done, write_manifest(in, opts, gdr_resultdir_path(rd), t_start));
-  GDR_CALL_GOTO(rc, done, gdr_resultdir_commit(&rd));
+  if (writer) {
+    GDR_CALL_GOTO(rc, finished, write_manifest(in, opts, gdr_resultdir_path(rd), t_start));
+    GDR_CALL_GOTO(rc, finished, gdr_resultdir_commit(&rd));
+  }
+finished:
+  GDR_CALL_GOTO(rc, done, gdr_dist_agree(rc));
 done:
   gdr_file_digests_clear();
   gdr_resultdir_abort(&rd);
-  for (int k = 0; k < model->nsteps; k++) {
+  for (int k = 0; kept && k < model->nsteps; k++) {
     gdr_modal_result_destroy(&kept[k]);
   }
   free(kept);
   return rc;
 }
 
-int gdr_run_deck(const char *deck_path, const gdr_run_opts *opts)
+/* girder-mpi with a deck that asks for the distributed frequency solve: the ranks but 0 serve
+ * it (they do not return from here) and rank 0 runs the studies alone */
+static void slepc_or_studies(const gdr_model *model, const gdr_solve_opts *so)
+{
+  if (gdr_dist_size() == 1) {
+    return;
+  }
+  for (int k = 0; k < model->nsteps; k++) {
+    if (model->steps[k].kind == GDR_STEP_FREQUENCY &&
+        gdr_modal_eigen_method(&model->steps[k], so) == GDR_EIGEN_SLEPC) {
+      gdr_slepc_serve();
+      gdr_dist_set_alone();
+      return;
+    }
+  }
+}
+
+int gdr_run_deck(const char *deck_path, const gdr_run_opts *opts_in)
 {
   int rc = 0;
   gdr_input *in = NULL;
   char outbuf[4096];
+  gdr_run_opts quiet = *opts_in, *opts = &quiet;
+  if (gdr_dist_rank() != 0) { /* the other ranks of girder-mpi: neither log nor progress */
+    quiet.log = NULL;
+    quiet.solve.progress = NULL;
+    gdr_warn_set_quiet(1);
+  }
   const char *outdir = opts->outdir;
   if (!outdir) {
     outdir = gdr_run_default_outdir(deck_path, outbuf, sizeof outbuf);
   }
   const double t_start = epoch_now();
   double t0 = gdr_timing_now();
-  GDR_CALL_GOTO(rc, done, gdr_input_read(deck_path, &in));
+  rc = gdr_input_read(deck_path, &in);
+  if (rc == 0 && in->model->nsteps == 0) {
+    rc = gdr_error_push(GDR_ERR_PARSE, __func__, __FILE__, __LINE__,
+                        "%s: the deck defines no *STEP, so there is nothing to run", deck_path);
+  }
+  if (rc == 0) {
+    rc = gdr_modal_check_solvers(in->model, &opts->solve);
+  }
+  GDR_CALL_GOTO(rc, done, gdr_dist_agree(rc));
   const gdr_model *model = in->model;
+  slepc_or_studies(model, &opts->solve);
   double t_read = gdr_timing_now() - t0;
-  GDR_CHECK_GOTO(rc, done, model->nsteps > 0, GDR_ERR_PARSE,
-                 "%s: the deck defines no *STEP, so there is nothing to run", deck_path);
-  GDR_CALL_GOTO(rc, done, gdr_modal_check_solvers(model, &opts->solve));
   if (opts->log) {
     fprintf(opts->log, "girder: %s\n", deck_path);
     if (model->heading[0]) {
@@ -202,6 +253,9 @@ int gdr_run_deck(const char *deck_path, const gdr_run_opts *opts)
     }
     fprintf(opts->log, "  model: %d nodes, %d elements, %d materials, %d steps (read in %.3f s)\n",
             model->nnodes, model->nelems, model->nmaterials, model->nsteps, t_read);
+    if (gdr_dist_size() > 1) {
+      fprintf(opts->log, "  studies over %d MPI ranks (rank 0 writes)\n", gdr_dist_size());
+    }
   }
   GDR_CALL_GOTO(rc, done, run_steps(in, outdir, opts, t_start));
   if (opts->log) {

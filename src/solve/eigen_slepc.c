@@ -98,14 +98,19 @@ int gdr_slepc_ranks(void)
 static int worker_solve(void);
 
 /* Rank 0 at exit: release the workers, then finalise. After a failure inside a collective
- * phase the workers cannot be reached in step, so the job is aborted instead. */
+ * phase the workers cannot be reached in step, so the job is aborted instead. When every rank
+ * runs the deck (slp_serving 0: studies over the ranks, dist.h) each one finalises itself. */
+static int slp_serving;
+
 static void slp_finish(void)
 {
   if (slp_broken && slp_size > 1) {
     MPI_Abort(PETSC_COMM_WORLD, 2);
   }
-  int cmd = CMD_QUIT;
-  (void)MPI_Bcast(&cmd, 1, MPI_INT, 0, PETSC_COMM_WORLD); /* nothing to do if it fails */
+  if (slp_serving && slp_rank == 0) {
+    int cmd = CMD_QUIT;
+    (void)MPI_Bcast(&cmd, 1, MPI_INT, 0, PETSC_COMM_WORLD); /* nothing to do if it fails */
+  }
   SlepcFinalize();
 }
 
@@ -123,11 +128,10 @@ static void serve(void)
       MPI_Abort(PETSC_COMM_WORLD, 2);
     }
   }
-  SlepcFinalize();
-  exit(0);
+  exit(0); /* slp_finish finalises */
 }
 
-int gdr_slepc_start(void)
+int gdr_slepc_init(void)
 {
   if (slp_started) {
     return 0;
@@ -142,10 +146,25 @@ int gdr_slepc_start(void)
   slp_started = 1;
   MPI_Comm_rank(PETSC_COMM_WORLD, &slp_rank);
   MPI_Comm_size(PETSC_COMM_WORLD, &slp_size);
+  atexit(slp_finish);
+  return 0;
+}
+
+void gdr_slepc_serve(void)
+{
+  slp_serving = 1;
   if (slp_rank != 0) {
     serve(); /* does not return */
   }
-  atexit(slp_finish);
+}
+
+int gdr_slepc_start(void)
+{
+  if (slp_started) {
+    return 0;
+  }
+  GDR_CALL(gdr_slepc_init());
+  gdr_slepc_serve();
   return 0;
 }
 

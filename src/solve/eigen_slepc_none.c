@@ -24,6 +24,10 @@ int gdr_slepc_start(void)
   return 0;
 }
 
+int gdr_slepc_init(void) { return 0; }
+
+void gdr_slepc_serve(void) {}
+
 int gdr_eigen_slepc_solve(const gdr_model *model, const gdr_dofmap *map, int lumped,
                           const gdr_eigen_opts *o, gdr_eigen_result **out, double *mr,
                           double total[3])

@@ -1,0 +1,171 @@
+/* dist_mpi.c — dist.h over MPI_COMM_WORLD, in girder-mpi (in place of dist.c). MPI is started
+ * by gdr_slepc_init (eigen_slepc.c) before the deck is read; without it this is one process. */
+#include <mpi.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "girder/dist.h"
+#include "girder/error.h"
+
+static int alone;
+
+/* The error chain as it crosses ranks: codes, lines and messages (the function and file names
+ * are addresses of the sending process). */
+typedef struct wire_chain {
+  int code, n;
+  struct {
+    int code, line;
+    char msg[GDR_ERROR_LEN];
+  } e[GDR_ERROR_DEPTH];
+} wire_chain;
+
+static int started(void)
+{
+  int on = 0, off = 0;
+  MPI_Initialized(&on);
+  if (on) {
+    MPI_Finalized(&off);
+  }
+  return on && !off && !alone;
+}
+
+int gdr_dist_rank(void)
+{
+  int r = 0;
+  if (started()) {
+    MPI_Comm_rank(MPI_COMM_WORLD, &r);
+  }
+  return r;
+}
+
+int gdr_dist_size(void)
+{
+  int s = 1;
+  if (started()) {
+    MPI_Comm_size(MPI_COMM_WORLD, &s);
+  }
+  return s;
+}
+
+int gdr_dist_mine(long k) { return k % gdr_dist_size() == gdr_dist_rank(); }
+
+void gdr_dist_set_alone(void) { alone = 1; }
+
+void gdr_dist_abort(int rc)
+{
+  if (gdr_dist_size() == 1) {
+    return;
+  }
+  fprintf(stderr, "girder: rank %d: ", gdr_dist_rank());
+  gdr_error_print(stderr);
+  fflush(stderr);
+  MPI_Abort(MPI_COMM_WORLD, rc == GDR_ERR_NUMERIC || rc == GDR_ERR_SINGULAR ||
+                                    rc == GDR_ERR_NOT_CONVERGED ? 2 : 1);
+}
+
+/* a failed MPI call: the job cannot stay in step */
+static void mpi_failed(const char *what)
+{
+  gdr_error_push(GDR_ERR_IO, __func__, __FILE__, __LINE__, "MPI: %s failed", what);
+  gdr_dist_abort(GDR_ERR_IO);
+  exit(1);
+}
+
+int gdr_dist_agree(int rc)
+{
+  const int size = gdr_dist_size(), rank = gdr_dist_rank();
+  if (size == 1) {
+    return rc;
+  }
+  int mine = rc < 0 ? rank : size, first = size;
+  if (MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD) != MPI_SUCCESS) {
+    mpi_failed("the agreement on a step's status");
+  }
+  if (first == size) {
+    return 0;
+  }
+  wire_chain *w = calloc(1, sizeof *w);
+  if (!w) {
+    gdr_error_push(GDR_ERR_NOMEM, __func__, __FILE__, __LINE__, "out of memory");
+    gdr_dist_abort(GDR_ERR_NOMEM);
+    exit(1);
+  }
+  if (rank == first) {
+    gdr_error_chain c;
+    gdr_error_save(&c);
+    w->code = rc;
+    w->n = c.n;
+    for (int i = 0; i < c.n; i++) {
+      w->e[i].code = c.entry[i].code;
+      w->e[i].line = c.entry[i].line;
+      memcpy(w->e[i].msg, c.entry[i].msg, sizeof w->e[i].msg);
+    }
+  }
+  if (MPI_Bcast(w, (int)sizeof *w, MPI_BYTE, first, MPI_COMM_WORLD) != MPI_SUCCESS) {
+    mpi_failed("the broadcast of a failing rank's message");
+  }
+  const int code = w->code;
+  if (rank != first) {
+    static char where[32];
+    snprintf(where, sizeof where, "rank %d", first);
+    gdr_error_clear();
+    for (int i = 0; i < w->n; i++) {
+      if (w->e[i].msg[0]) {
+        gdr_error_push(w->e[i].code, where, where, w->e[i].line, "%s", w->e[i].msg);
+      } else {
+        gdr_error_frame(w->e[i].code, where, where, w->e[i].line);
+      }
+    }
+  }
+  free(w);
+  return code;
+}
+
+int gdr_dist_send(const void *buf, size_t n)
+{
+  uint64_t len = n;
+  if (MPI_Send(&len, 1, MPI_UINT64_T, 0, 1, MPI_COMM_WORLD) != MPI_SUCCESS) {
+    mpi_failed("a case's size to rank 0");
+  }
+  for (size_t off = 0; off < n;) { /* in pieces below INT_MAX bytes */
+    const size_t piece = n - off < (size_t)1 << 30 ? n - off : (size_t)1 << 30;
+    if (MPI_Send((const char *)buf + off, (int)piece, MPI_BYTE, 0, 2, MPI_COMM_WORLD) !=
+        MPI_SUCCESS) {
+      mpi_failed("a case's results to rank 0");
+    }
+    off += piece;
+  }
+  return 0;
+}
+
+int gdr_dist_recv(int from, void **buf, size_t *n)
+{
+  uint64_t len = 0;
+  *buf = NULL;
+  *n = 0;
+  if (MPI_Recv(&len, 1, MPI_UINT64_T, from, 1, MPI_COMM_WORLD, MPI_STATUS_IGNORE) !=
+      MPI_SUCCESS) {
+    mpi_failed("a case's size from a rank");
+  }
+  char *p = malloc((size_t)len + 1);
+  if (!p) {
+    gdr_error_push(GDR_ERR_NOMEM, __func__, __FILE__, __LINE__,
+                   "out of memory for %llu bytes of rank %d's cases", (unsigned long long)len,
+                   from);
+    gdr_dist_abort(GDR_ERR_NOMEM);
+    exit(1);
+  }
+  for (size_t off = 0; off < len;) {
+    const size_t piece = len - off < (size_t)1 << 30 ? len - off : (size_t)1 << 30;
+    if (MPI_Recv(p + off, (int)piece, MPI_BYTE, from, 2, MPI_COMM_WORLD, MPI_STATUS_IGNORE) !=
+        MPI_SUCCESS) {
+      mpi_failed("a case's results from a rank");
+    }
+    off += piece;
+  }
+  *buf = p;
+  *n = (size_t)len;
+  return 0;
+}

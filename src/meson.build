@@ -14,7 +14,7 @@ gdr_stage_sources = {
   'vbi' : ['beam.c', 'beam_continuous.c', 'vehicle.c', 'road.c', 'tmd.c', 'vbi.c', 'vbi_deck.c', 'vbi_output.c'],
   'fatigue' : ['rainflow.c', 'fatigue.c'],
   'traffic' : ['traffic.c', 'lorry.c', 'wim.c'],
-  'passage' : ['laneload.c', 'lanepath.c', 'deckgeom.c', 'lane_deck.c', 'passage_hist.c', 'passage.c', 'passage_corr.c', 'passage_deck.c', 'sweep_deck.c', 'traffic_deck.c', 'passage_sweep.c', 'sweep_output.c', 'fatigue_deck.c', 'passage_fatigue.c', 'passage_output.c', 'fatigue_output.c'],
+  'passage' : ['laneload.c', 'lanepath.c', 'deckgeom.c', 'lane_deck.c', 'passage_hist.c', 'passage.c', 'passage_corr.c', 'passage_deck.c', 'sweep_deck.c', 'traffic_deck.c', 'passage_sweep.c', 'sweep_output.c', 'sweep_partial.c', 'fatigue_deck.c', 'passage_fatigue.c', 'passage_output.c', 'fatigue_output.c'],
   'output' : ['file.c', 'resultdir.c', 'manifest.c', 'csv.c', 'vtu.c', 'outsel.c'],
   'run' : ['input.c', 'keywords.c', 'procedure.c', 'run.c'],
   'cli' : ['info.c', 'meshout.c', 'describe.c', 'check.c'],

@@ -29,6 +29,24 @@ int gdr_dist_agree(int rc);
 int gdr_dist_send(const void *buf, size_t n);
 int gdr_dist_recv(int from, void **buf, size_t *n);
 
+/* Rank r > 0: buf (n bytes, from malloc; this layer frees it) on its way to rank 0 without
+ * waiting for rank 0 to take it, received there by gdr_dist_recv in the order posted;
+ * gdr_dist_wait_posted waits until every posted message has gone. */
+int gdr_dist_post(void *buf, size_t n);
+int gdr_dist_wait_posted(void);
+
+/* Rank 0: 1 and the sender in *from when a message is waiting, else 0. */
+int gdr_dist_probe(int *from);
+
+/* Collective: *v of rank 0 on every rank; v of every rank into all[rank] on rank 0 (all: size
+ * entries there, unused elsewhere). */
+int gdr_dist_bcast_long(long *v);
+int gdr_dist_gather_long(long v, long *all);
+
+/* Collective: every rank waits for the others (girder-mpi's ranks before they exit, so that
+ * rank 0 has printed a failure before the job ends). */
+void gdr_dist_barrier(void);
+
 /* The error chain printed with the rank, and the job ended (a failure that leaves the ranks
  * out of step); a plain return outside MPI. */
 void gdr_dist_abort(int rc);

@@ -84,6 +84,14 @@ typedef struct gdr_solve_opts {
                            * do not depend on the count [-] */
   gdr_progress *progress; /* where long phases report while they run (NULL: nowhere);
                            * borrowed */
+  /* studies (*PASSAGE SWEEP, *TRAFFIC): their partial results, for a run that was stopped */
+  const char *partial;    /* directory of the partial results (DIR.partial), NULL: none */
+  int resume;             /* 1: a study takes the cases it finds there (girder run --resume) */
+  char deck_sha256[65];   /* digest of the deck's files, which the partial results carry */
+  long test_fail_case;    /* test hook GIRDER_TEST_FAIL_CASE: this case of a study (from 1)
+                           * fails [-] */
+  long test_stop_after;   /* test hook GIRDER_TEST_STOP_AFTER: the process kills itself
+                           * (SIGKILL) once this many cases are in the partial results [-] */
 } gdr_solve_opts;
 
 /* Factor defaults, GDR_EIGEN_STEP, block = nblocks = chunk = 0, 2 workers. */
@@ -92,7 +100,8 @@ gdr_solve_opts gdr_solve_opts_default(void);
 /* Benchmark overrides from the environment, over every step's SOLVER=: GIRDER_EIGEN = arpack |
  * block | auto | slepc (girder-mpi starts MPI before the deck is read in any case),
  * GIRDER_EIGEN_BLOCK = vectors per block, GIRDER_EIGEN_NBLOCKS = blocks per basis,
- * GIRDER_EIGEN_CHUNK = columns per solve call (whole numbers > 0; other values are ignored). */
+ * GIRDER_EIGEN_CHUNK = columns per solve call (whole numbers > 0; other values are ignored);
+ * and the test hooks GIRDER_TEST_FAIL_CASE and GIRDER_TEST_STOP_AFTER (see the fields). */
 void gdr_solve_opts_from_env(gdr_solve_opts *o);
 
 typedef struct gdr_eigen_stats {

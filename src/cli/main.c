@@ -28,6 +28,7 @@ typedef struct cli {
   const char *ordering;
   int threads; /* 0: the default */
   int quiet;
+  int resume;
   int trace;
   int all; /* mesh --all */
   int ccx; /* mesh --ccx */
@@ -145,6 +146,8 @@ static int parse(int argc, char **argv, const char *which, cli *c)
       c->threads = (int)n;
     } else if (strcmp(a, "--quiet") == 0 && strstr(which, "quiet,")) {
       c->quiet = 1;
+    } else if (strcmp(a, "--resume") == 0 && strstr(which, "resume,")) {
+      c->resume = 1;
     } else if (strcmp(a, "--all") == 0 && strstr(which, "all,")) {
       c->all = 1;
     } else if (strcmp(a, "--ccx") == 0 && strstr(which, "ccx,")) {
@@ -192,7 +195,7 @@ static int ordering_of(const char *o, int *out)
 static int cmd_run(int argc, char **argv)
 {
   cli c;
-  if (parse(argc, argv, "o,ordering,threads,quiet,", &c) != 0) {
+  if (parse(argc, argv, "o,ordering,threads,quiet,resume,", &c) != 0) {
     return 1;
   }
   /* girder-mpi: MPI starts before the deck is read on every rank; every rank runs the deck
@@ -219,6 +222,7 @@ static int cmd_run(int argc, char **argv)
   if (c.quiet) {
     opts.log = NULL;
   }
+  opts.solve.resume = c.resume;
   gdr_factor_set_threads(opts.solve.factor.nthreads); /* before any BLAS call wakes a thread */
   gdr_progress *pr = NULL;
   if (!c.quiet && gdr_progress_create(stderr, isatty(STDERR_FILENO), &pr) == 0) {
@@ -230,10 +234,12 @@ static int cmd_run(int argc, char **argv)
   int rc = gdr_run_deck(c.deck, &opts);
   gdr_progress_destroy(&pr);
   free(cl);
-  if (rc < 0 && gdr_dist_rank() != 0) { /* every rank has the failure; rank 0 prints it */
-    return exit_code(rc);
-  }
-  return rc < 0 ? exit_status(rc) : 0;
+  /* girder-mpi: every rank has a failure (the ranks agree on each step's status); rank 0 prints
+   * it before any rank leaves, since the job ends when one rank exits with a failure */
+  const int status = rc == 0 ? 0 : gdr_dist_rank() == 0 ? exit_status(rc) : exit_code(rc);
+  fflush(stderr);
+  gdr_dist_barrier();
+  return status;
 }
 
 static int cmd_check(int argc, char **argv)

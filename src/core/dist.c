@@ -2,6 +2,8 @@
  * dist_mpi.c in its place. */
 #include "girder/dist.h"
 
+#include <stdlib.h>
+
 #include "girder/error.h"
 
 int gdr_dist_rank(void) { return 0; }
@@ -35,3 +37,33 @@ int gdr_dist_recv(int from, void **buf, size_t *n)
 void gdr_dist_abort(int rc) { (void)rc; }
 
 void gdr_dist_set_alone(void) {}
+
+int gdr_dist_post(void *buf, size_t n)
+{
+  (void)n;
+  free(buf);
+  GDR_CHECK(0, GDR_ERR_UNSUPPORTED, "no MPI in this build: nothing to send to rank 0");
+  return 0;
+}
+
+int gdr_dist_wait_posted(void) { return 0; }
+
+int gdr_dist_probe(int *from)
+{
+  *from = 0;
+  return 0;
+}
+
+int gdr_dist_bcast_long(long *v)
+{
+  (void)v;
+  return 0;
+}
+
+int gdr_dist_gather_long(long v, long *all)
+{
+  all[0] = v;
+  return 0;
+}
+
+void gdr_dist_barrier(void) {}

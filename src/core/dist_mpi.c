@@ -94,7 +94,8 @@ int gdr_dist_agree(int rc)
   }
   if (rank == first) {
     gdr_error_chain c;
-    gdr_error_save(&c);
+    gdr_error_save(&c); /* which empties the chain: put back */
+    gdr_error_restore(&c);
     w->code = rc;
     w->n = c.n;
     for (int i = 0; i < c.n; i++) {
@@ -168,4 +169,112 @@ int gdr_dist_recv(int from, void **buf, size_t *n)
   *buf = p;
   *n = (size_t)len;
   return 0;
+}
+
+/* the messages a rank has posted and not yet seen go */
+typedef struct posted {
+  uint64_t len;
+  void *buf;
+  MPI_Request req[2];
+} posted;
+
+static posted *post_q;
+static long post_n, post_cap;
+
+/* the posted messages that have gone, freed (all: wait for every one) */
+static void post_reap(int all)
+{
+  long kept = 0;
+  for (long i = 0; i < post_n; i++) {
+    int done = 0;
+    if (all) {
+      if (MPI_Waitall(2, post_q[i].req, MPI_STATUSES_IGNORE) != MPI_SUCCESS) {
+        mpi_failed("a case's results to rank 0");
+      }
+      done = 1;
+    } else if (MPI_Testall(2, post_q[i].req, &done, MPI_STATUSES_IGNORE) != MPI_SUCCESS) {
+      mpi_failed("a case's results to rank 0");
+    }
+    if (done) {
+      free(post_q[i].buf);
+    } else {
+      post_q[kept++] = post_q[i];
+    }
+  }
+  post_n = kept;
+}
+
+int gdr_dist_post(void *buf, size_t n)
+{
+  GDR_CHECK(n < ((size_t)1 << 31), GDR_ERR_ARG, "a case's results of %zu bytes: too large for "
+            "one message", n);
+  post_reap(0);
+  if (post_n == post_cap) {
+    long cap = 2 * post_cap + 16;
+    posted *q = realloc(post_q, sizeof *q * (size_t)cap);
+    if (!q) {
+      free(buf);
+      GDR_CHECK(0, GDR_ERR_NOMEM, "out of memory for the cases on their way to rank 0");
+    }
+    post_q = q;
+    post_cap = cap;
+  }
+  posted *m = &post_q[post_n++];
+  m->len = n;
+  m->buf = buf;
+  if (MPI_Isend(&m->len, 1, MPI_UINT64_T, 0, 1, MPI_COMM_WORLD, &m->req[0]) != MPI_SUCCESS ||
+      MPI_Isend(buf, (int)n, MPI_BYTE, 0, 2, MPI_COMM_WORLD, &m->req[1]) != MPI_SUCCESS) {
+    mpi_failed("a case's results to rank 0");
+  }
+  return 0;
+}
+
+int gdr_dist_wait_posted(void)
+{
+  post_reap(1);
+  free(post_q);
+  post_q = NULL;
+  post_n = post_cap = 0;
+  return 0;
+}
+
+int gdr_dist_probe(int *from)
+{
+  int flag = 0;
+  MPI_Status st;
+  *from = 0;
+  if (MPI_Iprobe(MPI_ANY_SOURCE, 1, MPI_COMM_WORLD, &flag, &st) != MPI_SUCCESS) {
+    mpi_failed("a look for the other ranks' cases");
+  }
+  if (flag) {
+    *from = st.MPI_SOURCE;
+  }
+  return flag;
+}
+
+int gdr_dist_bcast_long(long *v)
+{
+  if (gdr_dist_size() > 1 && MPI_Bcast(v, 1, MPI_LONG, 0, MPI_COMM_WORLD) != MPI_SUCCESS) {
+    mpi_failed("a broadcast from rank 0");
+  }
+  return 0;
+}
+
+int gdr_dist_gather_long(long v, long *all)
+{
+  if (gdr_dist_size() == 1) {
+    all[0] = v;
+    return 0;
+  }
+  if (MPI_Gather(&v, 1, MPI_LONG, all, 1, MPI_LONG, 0, MPI_COMM_WORLD) != MPI_SUCCESS) {
+    mpi_failed("a gather on rank 0");
+  }
+  return 0;
+}
+
+void gdr_dist_barrier(void)
+{
+  if (gdr_dist_size() > 1 && MPI_Barrier(MPI_COMM_WORLD) != MPI_SUCCESS) {
+    mpi_failed("the barrier before the end");
+  }
 }

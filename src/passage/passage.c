@@ -1687,6 +1687,8 @@ int gdr_passage_step_run(const gdr_deck *deck, const gdr_model *model, int step,
   memset(&w, 0, sizeof w);
   w.nthreads = solver->workers > 0 ? solver->workers : 1;
   w.progress = solver->progress;
+  w.study = solver;
+  w.step = step;
   s->sp = malloc(sizeof *s->sp);
   GDR_CHECK_GOTO(rc, done, s->sp, GDR_ERR_NOMEM, "*PASSAGE: out of memory");
   GDR_CALL_GOTO(rc, done, psg_parse(deck, model, step, s->sp));

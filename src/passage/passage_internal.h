@@ -487,6 +487,7 @@ typedef struct psg_sweep_result {
   double *daf;          /* ncase x ndaf DAFs [-] */
   double *dyn;          /* ncase x ndaf their dynamic maxima [Pa | m] */
   double t_cases;       /* wall time of all crossings [s] */
+  long resumed;         /* cases taken from the partial results (girder run --resume) [-] */
   long ngroup;          /* groups (a sweep's: speed x class x lane; a stream's: lorry types) */
   /* *FATIGUE of a stream: damage by lorry type at each counted monitor and at every counted
      element surface (ntypes x nfat, type slowest) [-] */

@@ -4,6 +4,8 @@
  * envelope over the cases (with the case of every extreme) and, with *FATIGUE, the damage and
  * cycles summed over the cases (each case one crossing). */
 #include <math.h>
+#include <pthread.h>
+#include <signal.h>
 #include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
@@ -17,6 +19,7 @@
 #include "passage_internal.h"
 #include "passage_sweep.h"
 #include "passage_work.h"
+#include "sweep_partial.h"
 
 void psg_sweep_result_free(psg_sweep_result **sw)
 {
@@ -278,33 +281,6 @@ static int env_into_result(const psg_spec *sp, long ncase, sweep_env *e, psg_res
   return 0;
 }
 
-/* crossing k on the set-up in w and r: its row, its part of the envelope and of the damage */
-static int sweep_case_run(const gdr_model *m, const psg_spec *sp, const gdr_modal_result *modes,
-                          long k, psg_spec *cs, work *w, psg_result *r, sweep_env *e,
-                          psg_sweep_result *sw)
-{
-  long group;
-  int real;
-  double t0 = gdr_timing_now();
-  psg_case_of(sp, k, cs, &group, &real);
-  GDR_CALL(psg_crossing(m, cs, modes, w, r));
-  psg_summarise(m, cs, r);
-  GDR_CALL(psg_result_check(m, r));
-  GDR_CALL(case_row(cs, r, k, group, real, sw));
-  if (sp->envelope) {
-    env_fold(r, k, k == 0, e);
-  }
-  if (sp->fat.on) {
-    GDR_CALL(fatigue_fold(r, k, e));
-  }
-  if (sp->fat.on && psg_by_type(sp)) {
-    GDR_CALL(fatigue_by_type(sp, r, k, sw));
-  }
-  psg_crossing_free(w, r);
-  sw->row[k].wall_s = gdr_timing_now() - t0;
-  return 0;
-}
-
 /* case k failed: its context on the error chain */
 static int case_failed(int rc, const psg_spec *sp, const psg_spec *cs, long k, long ncase)
 {
@@ -314,204 +290,82 @@ static int case_failed(int rc, const psg_spec *sp, const psg_spec *cs, long k, l
       cs->tr[0].speed * GDR_KMH, cs->has_road ? cs->road.name : "SMOOTH", cs->road.seed);
 }
 
-/* ENVELOPE=NO: cases 1 ... ncase-1 on the run's threads, each worker with its own copy of the
- * work and the result (the set-up shared and only read, the crossing's arrays its own); a case
- * stores its row and its monitors' cycles by its index, and they are folded in case order
- * afterwards (fold_in_order), so the files are the same on any number of threads. */
-typedef struct case_job {
-  const gdr_model *m;
-  const psg_spec *sp;
-  const gdr_modal_result *modes;
-  work w;
-  psg_result r;
-  psg_spec *cs;
-  gdr_cycles (*cyc)[PSG_MAXMON]; /* ncase: each case's monitors' cycles (owned until folded) */
-  psg_sweep_result *sw;
-  gdr_progress *progress;
-  atomic_long *next;
-  atomic_int *failed;
-  long off, stride; /* the cases off, off + stride, ... (this rank's of a distributed sweep) */
-} case_job;
+/* ---- a case's record, and the fold of the records in case order ---- */
 
-static int case_job_run(void *arg)
+/* What a case leaves besides its row and DAFs: its envelope, its damage and cycles. Every case
+ * becomes one on the thread or rank that crossed it, and rank 0 folds them in case order, so
+ * that the sums are the same to the last bit on any number of threads and ranks. */
+typedef struct case_rec {
+  double *env; /* the envelope: max and min of the rows, max and min von Mises (NULL: none) */
+  long nfat;
+  double *fat_damage, *fat_cycles; /* nfat */
+  int *fat_elem, *fat_surf;        /* case 0's counted surfaces (NULL in the others) */
+  int nmon;
+  gdr_cycles cyc[PSG_MAXMON];
+} case_rec;
+
+static void rec_free(case_rec **cp)
 {
-  case_job *j = arg;
-  const long ncase = j->sw->ncase;
-  for (long k; !atomic_load(j->failed) &&
-                (k = j->off + j->stride * atomic_fetch_add(j->next, 1)) < ncase;) {
-    long group;
-    int real;
-    const double t0 = gdr_timing_now();
-    psg_case_of(j->sp, k, j->cs, &group, &real);
-    int rc = psg_crossing(j->m, j->cs, j->modes, &j->w, &j->r);
-    if (rc == 0) {
-      psg_summarise(j->m, j->cs, &j->r);
-      rc = psg_result_check(j->m, &j->r);
-    }
-    rc = rc < 0 ? rc : case_row(j->cs, &j->r, k, group, real, j->sw);
-    for (int q = 0; q < j->r.nfat_mon && rc == 0; q++) {
-      j->cyc[k][q] = j->r.mon_cycles[q];
-      memset(&j->r.mon_cycles[q], 0, sizeof j->r.mon_cycles[q]);
-    }
-    psg_crossing_free(&j->w, &j->r);
-    if (rc < 0) {
-      atomic_store(j->failed, 1);
-      return case_failed(rc, j->sp, j->cs, k, ncase);
-    }
-    j->sw->row[k].wall_s = gdr_timing_now() - t0;
-    gdr_progress_add(j->progress, 1);
+  case_rec *c = *cp;
+  if (!c) {
+    return;
   }
-  return 0;
+  free(c->env);
+  free(c->fat_damage);
+  free(c->fat_cycles);
+  free(c->fat_elem);
+  free(c->fat_surf);
+  for (int q = 0; q < PSG_MAXMON; q++) {
+    free(c->cyc[q].range);
+    free(c->cyc[q].mean);
+    free(c->cyc[q].count);
+  }
+  free(c);
+  *cp = NULL;
 }
 
-/* the parallel cases' counts into the sums, in case order (as the serial loop adds them) */
-static int fold_in_order(const psg_spec *sp, gdr_cycles (*cyc)[PSG_MAXMON], sweep_env *e,
-                         psg_sweep_result *sw)
+static void *dup_of(const void *x, size_t n)
 {
-  for (long k = 1; k < sw->ncase && sp->fat.on; k++) {
-    const psg_case_row *row = &sw->row[k];
-    for (int q = 0; q < sp->nmon; q++) {
-      e->mon_damage[q] += row->mon_damage[q];
-      GDR_CALL(cycles_append(&e->mon_cycles[q], &cyc[k][q]));
-      if (psg_by_type(sp)) {
-        sw->mon_damage_type[q][row->type] += row->mon_damage[q];
-      }
-    }
+  void *p = malloc(n + 1);
+  if (p && n > 0) {
+    memcpy(p, x, n);
   }
-  return 0;
+  return p;
 }
 
-static void cycles_free(gdr_cycles (*cyc)[PSG_MAXMON], long n)
+/* case k's crossing r (summarised) into a new record: arrays copied, the cycles moved */
+static int rec_take(const psg_spec *sp, psg_result *r, long k, case_rec **out)
 {
-  for (long k = 0; cyc && k < n; k++) {
-    for (int q = 0; q < PSG_MAXMON; q++) {
-      free(cyc[k][q].range);
-      free(cyc[k][q].mean);
-      free(cyc[k][q].count);
-    }
-  }
-  free(cyc);
-}
-
-/* What a distributed sweep keeps of its cases until rank 0 has folded them (dist.h). */
-typedef struct dist_state {
-  gdr_cycles (*cyc)[PSG_MAXMON]; /* ncase: each case's monitors' cycles */
-  double **fat_damage, **fat_cycles; /* ncase: each case's damage and cycles at the set */
-  long nfat;                     /* counted element surfaces of a case */
-  int nmon;                      /* counted monitors of a case */
-  int *fat_elem, *fat_surf;      /* case 0's counted surfaces */
-} dist_state;
-
-/* the cases after this rank's first (off) on w->nthreads workers: the first ran alone, it
- * sized the rows' tables; serially (d NULL) the cycles are folded here in case order, in a
- * distributed sweep they go to d for rank 0's fold */
-static int parallel_cases(const gdr_model *m, const psg_spec *sp, const gdr_modal_result *modes,
-                          work *w, psg_result *r, sweep_env *e, psg_sweep_result *sw,
-                          gdr_progress *progress, dist_state *d)
-{
-  const int nt = w->nthreads > GDR_THREADS_MAX ? GDR_THREADS_MAX : w->nthreads;
-  const long off = d ? gdr_dist_rank() : 0, stride = d ? gdr_dist_size() : 1;
-  gdr_cycles(*cyc)[PSG_MAXMON] = d ? d->cyc : calloc((size_t)sw->ncase, sizeof *cyc);
-  case_job *job = calloc((size_t)nt, sizeof *job);
-  int rc = 0;
-  GDR_CHECK_GOTO(rc, done, cyc && job, GDR_ERR_NOMEM, "*PASSAGE: out of memory for the cases");
-  atomic_long next;
-  atomic_int failed;
-  atomic_init(&next, 1);
-  atomic_init(&failed, 0);
-  for (int t = 0; t < nt; t++) {
-    job[t] = (case_job){m,        sp,    modes,   *w,  *r,    malloc(sizeof(psg_spec)), cyc, sw,
-                        progress, &next, &failed, off, stride};
-    job[t].w.progress = NULL;
-    GDR_CHECK_GOTO(rc, done, job[t].cs, GDR_ERR_NOMEM, "*PASSAGE: out of memory");
-  }
-  GDR_CALL_GOTO(rc, done, gdr_threads_run(nt, case_job_run, job, sizeof job[0]));
-  if (!d) {
-    GDR_CALL_GOTO(rc, done, fold_in_order(sp, cyc, e, sw));
-  }
-done:
-  for (int t = 0; job && t < nt; t++) {
-    free(job[t].cs);
-  }
-  free(job);
-  if (!d) {
-    cycles_free(cyc, sw->ncase);
-  }
-  return rc;
-}
-
-/* a distributed sweep's case k on the set-up in w and r (first: this rank's first case): its
- * row and its part of this rank's envelope; its damage and cycles kept in d */
-static int dist_case_run(const gdr_model *m, const psg_spec *sp, const gdr_modal_result *modes,
-                         long k, int first, psg_spec *cs, work *w, psg_result *r, sweep_env *e,
-                         psg_sweep_result *sw, dist_state *d)
-{
-  long group;
-  int real;
-  double t0 = gdr_timing_now();
-  psg_case_of(sp, k, cs, &group, &real);
-  GDR_CALL(psg_crossing(m, cs, modes, w, r));
-  psg_summarise(m, cs, r);
-  GDR_CALL(psg_result_check(m, r));
-  GDR_CALL(case_row(cs, r, k, group, real, sw));
+  case_rec *c = calloc(1, sizeof *c);
+  GDR_CHECK(c, GDR_ERR_NOMEM, "*PASSAGE SWEEP: out of memory");
+  *out = c;
+  const size_t n = (size_t)r->nrow, ng = n / 6, nf = (size_t)r->nfat;
   if (sp->envelope) {
-    env_fold(r, k, first, e);
+    c->env = malloc(sizeof(double) * (2 * n + 2 * ng + 1));
+    GDR_CHECK(c->env, GDR_ERR_NOMEM, "*PASSAGE SWEEP: out of memory for an envelope");
+    memcpy(c->env, r->env_max, sizeof(double) * n);
+    memcpy(c->env + n, r->env_min, sizeof(double) * n);
+    memcpy(c->env + 2 * n, r->mis_max, sizeof(double) * ng);
+    memcpy(c->env + 2 * n + ng, r->mis_min, sizeof(double) * ng);
   }
-  d->nfat = r->nfat;
-  d->nmon = r->nfat_mon;
-  const size_t n = (size_t)r->nfat + 1;
-  d->fat_damage[k] = malloc(sizeof(double) * n);
-  d->fat_cycles[k] = malloc(sizeof(double) * n);
-  GDR_CHECK(d->fat_damage[k] && d->fat_cycles[k], GDR_ERR_NOMEM,
-            "*PASSAGE SWEEP: out of memory for the damage of %ld element surfaces", r->nfat);
-  if (r->nfat > 0) {
-    memcpy(d->fat_damage[k], r->fat_damage, sizeof(double) * (size_t)r->nfat);
-    memcpy(d->fat_cycles[k], r->fat_cycles, sizeof(double) * (size_t)r->nfat);
+  c->nfat = r->nfat;
+  c->fat_damage = dup_of(r->fat_damage, sizeof(double) * nf);
+  c->fat_cycles = dup_of(r->fat_cycles, sizeof(double) * nf);
+  GDR_CHECK(c->fat_damage && c->fat_cycles, GDR_ERR_NOMEM, "*PASSAGE SWEEP: out of memory");
+  if (k == 0 && nf > 0) {
+    c->fat_elem = dup_of(r->fat_elem, sizeof(int) * nf);
+    c->fat_surf = dup_of(r->fat_surf, sizeof(int) * nf);
+    GDR_CHECK(c->fat_elem && c->fat_surf, GDR_ERR_NOMEM, "*PASSAGE SWEEP: out of memory");
   }
-  if (k == 0 && r->nfat > 0) {
-    d->fat_elem = malloc(sizeof(int) * n);
-    d->fat_surf = malloc(sizeof(int) * n);
-    GDR_CHECK(d->fat_elem && d->fat_surf, GDR_ERR_NOMEM, "*PASSAGE SWEEP: out of memory");
-    memcpy(d->fat_elem, r->fat_elem, sizeof(int) * (size_t)r->nfat);
-    memcpy(d->fat_surf, r->fat_surf, sizeof(int) * (size_t)r->nfat);
-  }
+  c->nmon = r->nfat_mon;
   for (int q = 0; q < r->nfat_mon; q++) {
-    d->cyc[k][q] = r->mon_cycles[q];
+    c->cyc[q] = r->mon_cycles[q];
     memset(&r->mon_cycles[q], 0, sizeof r->mon_cycles[q]);
   }
-  psg_crossing_free(w, r);
-  sw->row[k].wall_s = gdr_timing_now() - t0;
   return 0;
 }
 
-/* every case in turn, or (ENVELOPE=NO, several threads) the first and then the others in
- * parallel; with d, this rank's cases of a distributed sweep (k mod ranks = rank) */
-static int run_cases(const gdr_model *m, const psg_spec *sp, const gdr_modal_result *modes,
-                     psg_spec *cs, work *w, psg_result *r, sweep_env *e, psg_sweep_result *sw,
-                     gdr_progress *progress, dist_state *d)
-{
-  const long ncase = sw->ncase;
-  const long off = d ? gdr_dist_rank() : 0, stride = d ? gdr_dist_size() : 1;
-  /* the damage of an element set is summed in case order: those crossings run in turn, each
-   * on the run's threads */
-  const int parallel = !sp->envelope && !psg_fat_set(sp) && w->nthreads > 1 && ncase > 2;
-  for (long k = off; k < ncase && (!parallel || k == off); k += stride) {
-    int rc = d ? dist_case_run(m, sp, modes, k, k == off, cs, w, r, e, sw, d)
-               : sweep_case_run(m, sp, modes, k, cs, w, r, e, sw);
-    if (rc < 0) {
-      return case_failed(rc, sp, cs, k, ncase);
-    }
-    gdr_progress_add(progress, 1);
-  }
-  if (parallel) {
-    GDR_CALL(parallel_cases(m, sp, modes, w, r, e, sw, progress, d));
-  }
-  return 0;
-}
-
-/* ---- a distributed sweep's cases to rank 0 ---- */
-
-/* a growing byte buffer for one message */
+/* a growing byte buffer for one record */
 typedef struct wbuf {
   char *p;
   size_t n, cap;
@@ -537,75 +391,134 @@ static void put(wbuf *b, const void *x, size_t n)
   b->n += n;
 }
 
-/* the next n bytes of a message at *p (before end) into x */
+/* the next n bytes of a record at *p (before end) into x */
 static int get(const char **p, const char *end, void *x, size_t n)
 {
   GDR_CHECK((size_t)(end - *p) >= n, GDR_ERR_IO,
-            "*PASSAGE SWEEP: a rank's message is %zu bytes short", n - (size_t)(end - *p));
-  memcpy(x, *p, n);
+            "*PASSAGE SWEEP: a case's record is %zu bytes short", n - (size_t)(end - *p));
+  if (n > 0) {
+    memcpy(x, *p, n);
+  }
   *p += n;
   return 0;
 }
 
-/* case k as it goes to rank 0: its row, DAFs, damage, cycles */
-static void pack_case(const psg_sweep_result *sw, const dist_state *d, long k, wbuf *b)
+/* n values of size sz at *p into a new array *x */
+static int get_new(const char **p, const char *end, void **x, size_t n, size_t sz)
 {
+  *x = malloc(n * sz + 1);
+  GDR_CHECK(*x, GDR_ERR_NOMEM, "*PASSAGE SWEEP: out of memory for a case's record");
+  return get(p, end, *x, n * sz);
+}
+
+/* case k's row, DAFs and record c (its envelope with env) as bytes: what goes to rank 0 and
+ * into the partial results */
+static int pack_rec(const psg_sweep_result *sw, long k, const case_rec *c, int nrow, int env,
+                    wbuf *b)
+{
+  put(b, &k, sizeof k);
   put(b, &sw->row[k], sizeof sw->row[k]);
   put(b, &sw->ndaf, sizeof sw->ndaf);
   put(b, sw->daf + (size_t)k * sw->ndaf, sizeof(double) * (size_t)sw->ndaf);
   put(b, sw->dyn + (size_t)k * sw->ndaf, sizeof(double) * (size_t)sw->ndaf);
-  const long nfat = d->fat_damage[k] ? d->nfat : 0;
-  put(b, &nfat, sizeof nfat);
-  put(b, d->fat_damage[k], sizeof(double) * (size_t)nfat);
-  put(b, d->fat_cycles[k], sizeof(double) * (size_t)nfat);
-  put(b, &d->nmon, sizeof d->nmon);
-  for (int q = 0; q < d->nmon; q++) {
-    const gdr_cycles *c = &d->cyc[k][q];
-    put(b, &c->n, sizeof c->n);
-    put(b, c->range, sizeof(double) * (size_t)c->n);
-    put(b, c->mean, sizeof(double) * (size_t)c->n);
-    put(b, c->count, sizeof(double) * (size_t)c->n);
+  if (k == 0) {
+    put(b, sw->dafname, sizeof(psg_daf) * (size_t)sw->ndaf);
   }
-}
-
-static int unpack_case(const char *p, const char *end, long k, psg_sweep_result *sw,
-                       dist_state *d)
-{
-  int ndaf = 0;
-  GDR_CALL(get(&p, end, &sw->row[k], sizeof sw->row[k]));
-  GDR_CALL(get(&p, end, &ndaf, sizeof ndaf));
-  GDR_CHECK(ndaf == sw->ndaf, GDR_ERR_IO, "*PASSAGE SWEEP: case %ld has %d DAFs, case 1 %d",
-            k + 1, ndaf, sw->ndaf);
-  GDR_CALL(get(&p, end, sw->daf + (size_t)k * ndaf, sizeof(double) * (size_t)ndaf));
-  GDR_CALL(get(&p, end, sw->dyn + (size_t)k * ndaf, sizeof(double) * (size_t)ndaf));
-  long nfat = 0;
-  GDR_CALL(get(&p, end, &nfat, sizeof nfat));
-  d->fat_damage[k] = malloc(sizeof(double) * ((size_t)nfat + 1));
-  d->fat_cycles[k] = malloc(sizeof(double) * ((size_t)nfat + 1));
-  GDR_CHECK(d->fat_damage[k] && d->fat_cycles[k], GDR_ERR_NOMEM, "*PASSAGE SWEEP: out of memory");
-  GDR_CALL(get(&p, end, d->fat_damage[k], sizeof(double) * (size_t)nfat));
-  GDR_CALL(get(&p, end, d->fat_cycles[k], sizeof(double) * (size_t)nfat));
-  int nmon = 0;
-  GDR_CALL(get(&p, end, &nmon, sizeof nmon));
-  for (int q = 0; q < nmon && q < PSG_MAXMON; q++) {
-    gdr_cycles *c = &d->cyc[k][q];
-    GDR_CALL(get(&p, end, &c->n, sizeof c->n));
-    double **a[3] = {&c->range, &c->mean, &c->count};
-    for (int i = 0; i < 3; i++) {
-      *a[i] = malloc(sizeof(double) * ((size_t)c->n + 1));
-      GDR_CHECK(*a[i], GDR_ERR_NOMEM, "*PASSAGE SWEEP: out of memory for %ld cycles", c->n);
-      GDR_CALL(get(&p, end, *a[i], sizeof(double) * (size_t)c->n));
-    }
-    c->cap = c->n;
+  const long nenv = env && c->env ? 2 * (long)nrow + 2 * (nrow / 6) : 0;
+  put(b, &nenv, sizeof nenv);
+  put(b, c->env, sizeof(double) * (size_t)nenv);
+  put(b, &c->nfat, sizeof c->nfat);
+  put(b, c->fat_damage, sizeof(double) * (size_t)c->nfat);
+  put(b, c->fat_cycles, sizeof(double) * (size_t)c->nfat);
+  const int elems = c->fat_elem != NULL;
+  put(b, &elems, sizeof elems);
+  if (elems) {
+    put(b, c->fat_elem, sizeof(int) * (size_t)c->nfat);
+    put(b, c->fat_surf, sizeof(int) * (size_t)c->nfat);
   }
+  put(b, &c->nmon, sizeof c->nmon);
+  for (int q = 0; q < c->nmon; q++) {
+    const gdr_cycles *y = &c->cyc[q];
+    put(b, &y->n, sizeof y->n);
+    put(b, y->range, sizeof(double) * (size_t)y->n);
+    put(b, y->mean, sizeof(double) * (size_t)y->n);
+    put(b, y->count, sizeof(double) * (size_t)y->n);
+  }
+  GDR_CHECK(!b->failed, GDR_ERR_NOMEM, "*PASSAGE SWEEP: out of memory for case %ld's record",
+            k + 1);
   return 0;
 }
 
-/* this rank's envelope (cases: how many it folded) as it goes to rank 0 */
-static void pack_env(const sweep_env *e, int nrow, long cases, wbuf *b)
+/* the DAF tables of sw sized as case 0's record says */
+static int daf_tables(int ndaf, psg_sweep_result *sw)
+{
+  sw->ndaf = ndaf;
+  sw->dafname = malloc(sizeof(psg_daf) * ((size_t)ndaf + 1));
+  sw->daf = malloc(sizeof(double) * ((size_t)sw->ncase * ndaf + 1));
+  sw->dyn = malloc(sizeof(double) * ((size_t)sw->ncase * ndaf + 1));
+  GDR_CHECK(sw->dafname && sw->daf && sw->dyn, GDR_ERR_NOMEM, "*PASSAGE SWEEP: out of memory");
+  return 0;
+}
+
+/* a record (p ... end) back into its row and DAFs in sw and a new *out; *k its case */
+static int unpack_rec(const char *p, const char *end, psg_sweep_result *sw, long *k,
+                      case_rec **out)
+{
+  int ndaf = 0;
+  GDR_CALL(get(&p, end, k, sizeof *k));
+  GDR_CHECK(*k >= 0 && *k < sw->ncase, GDR_ERR_IO, "*PASSAGE SWEEP: a record of case %ld of %ld",
+            *k + 1, sw->ncase);
+  GDR_CALL(get(&p, end, &sw->row[*k], sizeof sw->row[*k]));
+  GDR_CALL(get(&p, end, &ndaf, sizeof ndaf));
+  if (!sw->dafname) {
+    GDR_CHECK(*k == 0, GDR_ERR_IO, "*PASSAGE SWEEP: the record of case %ld came before case 1's",
+              *k + 1);
+    GDR_CALL(daf_tables(ndaf, sw));
+  }
+  GDR_CHECK(ndaf == sw->ndaf, GDR_ERR_IO, "*PASSAGE SWEEP: case %ld has %d DAFs, case 1 %d",
+            *k + 1, ndaf, sw->ndaf);
+  GDR_CALL(get(&p, end, sw->daf + (size_t)*k * ndaf, sizeof(double) * (size_t)ndaf));
+  GDR_CALL(get(&p, end, sw->dyn + (size_t)*k * ndaf, sizeof(double) * (size_t)ndaf));
+  if (*k == 0) {
+    GDR_CALL(get(&p, end, sw->dafname, sizeof(psg_daf) * (size_t)ndaf));
+  }
+  case_rec *c = calloc(1, sizeof *c);
+  GDR_CHECK(c, GDR_ERR_NOMEM, "*PASSAGE SWEEP: out of memory");
+  *out = c;
+  long nenv = 0;
+  int elems = 0;
+  GDR_CALL(get(&p, end, &nenv, sizeof nenv));
+  if (nenv > 0) {
+    GDR_CALL(get_new(&p, end, (void **)&c->env, (size_t)nenv, sizeof(double)));
+  }
+  GDR_CALL(get(&p, end, &c->nfat, sizeof c->nfat));
+  GDR_CALL(get_new(&p, end, (void **)&c->fat_damage, (size_t)c->nfat, sizeof(double)));
+  GDR_CALL(get_new(&p, end, (void **)&c->fat_cycles, (size_t)c->nfat, sizeof(double)));
+  GDR_CALL(get(&p, end, &elems, sizeof elems));
+  if (elems) {
+    GDR_CALL(get_new(&p, end, (void **)&c->fat_elem, (size_t)c->nfat, sizeof(int)));
+    GDR_CALL(get_new(&p, end, (void **)&c->fat_surf, (size_t)c->nfat, sizeof(int)));
+  }
+  GDR_CALL(get(&p, end, &c->nmon, sizeof c->nmon));
+  GDR_CHECK(c->nmon >= 0 && c->nmon <= PSG_MAXMON, GDR_ERR_IO,
+            "*PASSAGE SWEEP: a record with %d monitors", c->nmon);
+  for (int q = 0; q < c->nmon; q++) {
+    gdr_cycles *y = &c->cyc[q];
+    GDR_CALL(get(&p, end, &y->n, sizeof y->n));
+    GDR_CALL(get_new(&p, end, (void **)&y->range, (size_t)y->n, sizeof(double)));
+    GDR_CALL(get_new(&p, end, (void **)&y->mean, (size_t)y->n, sizeof(double)));
+    GDR_CALL(get_new(&p, end, (void **)&y->count, (size_t)y->n, sizeof(double)));
+    y->cap = y->n;
+  }
+  GDR_CHECK(p == end, GDR_ERR_IO, "*PASSAGE SWEEP: case %ld's record is %zu bytes too long",
+            *k + 1, (size_t)(end - p));
+  return 0;
+}
+
+/* the envelope over the cases folded so far (values and cases) as bytes, and back */
+static int pack_env(const sweep_env *e, int nrow, wbuf *b)
 {
   const size_t n = (size_t)nrow, ng = n / 6;
-  put(b, &cases, sizeof cases);
   put(b, e->mx, sizeof(double) * n);
   put(b, e->mn, sizeof(double) * n);
   put(b, e->imx, sizeof(int) * n);
@@ -614,178 +527,395 @@ static void pack_env(const sweep_env *e, int nrow, long cases, wbuf *b)
   put(b, e->mis_mn, sizeof(double) * ng);
   put(b, e->mis_imx, sizeof(int) * ng);
   put(b, e->mis_imn, sizeof(int) * ng);
+  GDR_CHECK(!b->failed, GDR_ERR_NOMEM, "*PASSAGE SWEEP: out of memory for the envelope");
+  return 0;
 }
 
-/* value v of case i into (*x, *ix) where it is larger (sign 1) or smaller (-1), or equal from
- * an earlier case: the serial fold's result, whatever the order of the merges */
-static void merge1(double v, int i, int sign, double *x, int *ix)
-{
-  if (sign * v > sign * *x || (v == *x && i < *ix)) {
-    *x = v;
-    *ix = i;
-  }
-}
-
-/* another rank's envelope (message p ... end) merged into e */
-static int merge_env(const char *p, const char *end, int nrow, sweep_env *e)
+static int unpack_env(const char *p, const char *end, int nrow, sweep_env *e)
 {
   const size_t n = (size_t)nrow, ng = n / 6;
-  long cases = 0;
-  GDR_CALL(get(&p, end, &cases, sizeof cases));
-  GDR_CHECK((size_t)(end - p) == n * 2 * (sizeof(double) + sizeof(int)) +
-                                     ng * 2 * (sizeof(double) + sizeof(int)),
-            GDR_ERR_IO, "*PASSAGE SWEEP: a rank's envelope has the wrong size");
-  if (cases == 0) {
-    return 0;
+  GDR_CHECK((size_t)(end - p) == 2 * (n + ng) * (sizeof(double) + sizeof(int)), GDR_ERR_IO,
+            "*PASSAGE SWEEP: the saved envelope is not one of %d rows", nrow);
+  GDR_CALL(get(&p, end, e->mx, sizeof(double) * n));
+  GDR_CALL(get(&p, end, e->mn, sizeof(double) * n));
+  GDR_CALL(get(&p, end, e->imx, sizeof(int) * n));
+  GDR_CALL(get(&p, end, e->imn, sizeof(int) * n));
+  GDR_CALL(get(&p, end, e->mis_mx, sizeof(double) * ng));
+  GDR_CALL(get(&p, end, e->mis_mn, sizeof(double) * ng));
+  GDR_CALL(get(&p, end, e->mis_imx, sizeof(int) * ng));
+  GDR_CALL(get(&p, end, e->mis_imn, sizeof(int) * ng));
+  return 0;
+}
+
+/* The records on their way to the fold: on rank 0 they wait by case until every earlier case
+ * is folded (and written to the partial results); on another rank until they are posted to
+ * rank 0, in this rank's case order. Threads put records; the thread that started the sweep
+ * alone folds, posts and receives (MPI is used from one thread). */
+typedef struct collector {
+  const psg_spec *sp;
+  int nrow;
+  sweep_env *e;
+  psg_sweep_result *sw;
+  case_rec **ready;    /* ncase */
+  long next;           /* the next case to fold, or (another rank) to post */
+  pthread_mutex_t lock;
+  psg_partial *part;   /* rank 0: the partial results (NULL: none) */
+  gdr_progress *progress;
+  long stop_after;     /* test hook: kill the process once this many cases are saved */
+  long posted;         /* another rank: records posted */
+  long *got;           /* rank 0: records received from each rank */
+} collector;
+
+static void collector_put(collector *c, long k, case_rec *rec)
+{
+  pthread_mutex_lock(&c->lock);
+  c->ready[k] = rec;
+  pthread_mutex_unlock(&c->lock);
+}
+
+static case_rec *collector_take(collector *c, long k)
+{
+  pthread_mutex_lock(&c->lock);
+  case_rec *rec = c->ready[k];
+  c->ready[k] = NULL;
+  pthread_mutex_unlock(&c->lock);
+  return rec;
+}
+
+/* the partial results after case k: its record, then the envelope over cases 0 ... k */
+static int save_case(collector *c, long k, const case_rec *rec)
+{
+  wbuf b = {NULL, 0, 0, 0};
+  int rc = pack_rec(c->sw, k, rec, c->nrow, 0, &b);
+  rc = rc < 0 ? rc : psg_partial_add(c->part, b.p, b.n);
+  if (rc == 0 && c->sp->envelope) {
+    b.n = 0;
+    rc = pack_env(c->e, c->nrow, &b);
+    rc = rc < 0 ? rc : psg_partial_envelope(c->part, k + 1, b.p, b.n);
   }
-  const double *mx = (const double *)p, *mn = mx + n;
-  const int *imx = (const int *)(mn + n), *imn = imx + n;
-  const double *gmx = (const double *)(imn + n), *gmn = gmx + ng;
-  const int *gimx = (const int *)(gmn + ng), *gimn = gimx + ng;
-  for (size_t i = 0; i < n; i++) { /* memcpy: the message need not be aligned for doubles */
-    double a, b;
-    int ia, ib;
-    memcpy(&a, mx + i, sizeof a);
-    memcpy(&b, mn + i, sizeof b);
-    memcpy(&ia, imx + i, sizeof ia);
-    memcpy(&ib, imn + i, sizeof ib);
-    merge1(a, ia, 1, &e->mx[i], &e->imx[i]);
-    merge1(b, ib, -1, &e->mn[i], &e->imn[i]);
-  }
-  for (size_t g = 0; g < ng; g++) {
-    double a, b;
-    int ia, ib;
-    memcpy(&a, gmx + g, sizeof a);
-    memcpy(&b, gmn + g, sizeof b);
-    memcpy(&ia, gimx + g, sizeof ia);
-    memcpy(&ib, gimn + g, sizeof ib);
-    merge1(a, ia, 1, &e->mis_mx[g], &e->mis_imx[g]);
-    merge1(b, ib, -1, &e->mis_mn[g], &e->mis_imn[g]);
+  free(b.p);
+  GDR_CALL(rc);
+  if (c->stop_after > 0 && k + 1 == c->stop_after) { /* the test hook: a kill, here */
+    fflush(NULL);
+    raise(SIGKILL);
   }
   return 0;
 }
 
-/* rank r > 0: its cases in case order, then its envelope */
-static int send_cases(const psg_spec *sp, int nrow, const sweep_env *e, const psg_sweep_result *sw,
-                      const dist_state *d)
+/* rank 0: case k's record into the envelope and the sums, as the serial sweep folds them in
+ * case order; save: into the partial results too */
+static int fold_rec(collector *c, long k, const case_rec *rec, int save)
 {
-  const long rank = gdr_dist_rank(), size = gdr_dist_size();
-  long mine = 0;
-  for (long k = rank; k < sw->ncase; k += size, mine++) {
-    wbuf b = {NULL, 0, 0, 0};
-    pack_case(sw, d, k, &b);
-    int rc = b.failed ? gdr_error_push(GDR_ERR_NOMEM, __func__, __FILE__, __LINE__,
-                                       "*PASSAGE SWEEP: out of memory for case %ld", k + 1)
-                      : gdr_dist_send(b.p, b.n);
-    free(b.p);
-    GDR_CALL(rc);
-  }
-  if (sp->envelope) {
-    wbuf b = {NULL, 0, 0, 0};
-    pack_env(e, nrow, mine, &b);
-    int rc = b.failed ? gdr_error_push(GDR_ERR_NOMEM, __func__, __FILE__, __LINE__,
-                                       "*PASSAGE SWEEP: out of memory for the envelope")
-                      : gdr_dist_send(b.p, b.n);
-    free(b.p);
-    GDR_CALL(rc);
-  }
-  return 0;
-}
-
-/* rank 0: the other ranks' cases and envelopes, then every case's damage and cycles folded in
- * case order, as the serial sweep folds them */
-static int collect_cases(const psg_spec *sp, int nrow, sweep_env *e, psg_sweep_result *sw,
-                         dist_state *d)
-{
-  const int size = gdr_dist_size();
-  for (long k = 0; k < sw->ncase; k++) {
-    if (k % size != 0) {
-      void *buf;
-      size_t n;
-      GDR_CALL(gdr_dist_recv((int)(k % size), &buf, &n));
-      int rc = unpack_case(buf, (const char *)buf + n, k, sw, d);
-      free(buf);
-      GDR_CALL(rc);
-    }
-  }
-  for (int p = 1; p < size && sp->envelope; p++) {
-    void *buf;
-    size_t n;
-    GDR_CALL(gdr_dist_recv(p, &buf, &n));
-    int rc = merge_env(buf, (const char *)buf + n, nrow, e);
-    free(buf);
-    GDR_CALL(rc);
-  }
+  const psg_spec *sp = c->sp;
   psg_result *v = calloc(1, sizeof *v);
   GDR_CHECK(v, GDR_ERR_NOMEM, "*PASSAGE SWEEP: out of memory");
-  int rc = 0;
-  for (long k = 0; k < sw->ncase && sp->fat.on && rc == 0; k++) {
-    v->nfat = d->nfat;
-    v->fat_elem = d->fat_elem;
-    v->fat_surf = d->fat_surf;
-    v->fat_damage = d->fat_damage[k];
-    v->fat_cycles = d->fat_cycles[k];
-    v->nfat_mon = d->nmon;
-    for (int q = 0; q < d->nmon; q++) {
-      v->mon_damage[q] = sw->row[k].mon_damage[q];
-      v->mon_cycles[q] = d->cyc[k][q];
-    }
-    rc = fatigue_fold(v, k, e);
-    if (rc == 0 && psg_by_type(sp)) {
-      rc = fatigue_by_type(sp, v, k, sw);
-    }
+  const size_t n = (size_t)c->nrow, ng = n / 6;
+  v->nrow = c->nrow;
+  if (sp->envelope && rec->env) { /* a resumed case's is in the saved envelope */
+    v->env_max = rec->env;
+    v->env_min = rec->env + n;
+    v->mis_max = rec->env + 2 * n;
+    v->mis_min = rec->env + 2 * n + ng;
+    env_fold(v, k, k == 0, c->e);
+  }
+  v->nfat = rec->nfat;
+  v->fat_elem = rec->fat_elem;
+  v->fat_surf = rec->fat_surf;
+  v->fat_damage = rec->fat_damage;
+  v->fat_cycles = rec->fat_cycles;
+  v->nfat_mon = rec->nmon;
+  for (int q = 0; q < rec->nmon; q++) {
+    v->mon_damage[q] = c->sw->row[k].mon_damage[q];
+    v->mon_cycles[q] = rec->cyc[q];
+  }
+  int rc = sp->fat.on ? fatigue_fold(v, k, c->e) : 0;
+  if (rc == 0 && sp->fat.on && psg_by_type(sp)) {
+    rc = fatigue_by_type(sp, v, k, c->sw);
   }
   free(v);
+  GDR_CALL(rc);
+  if (save && c->part) {
+    GDR_CALL(save_case(c, k, rec));
+  }
+  gdr_progress_add(c->progress, 1);
+  return 0;
+}
+
+/* rank 0: another rank's next record (from) received and put in its place */
+static int receive(collector *c, int from)
+{
+  void *buf;
+  size_t n;
+  GDR_CALL(gdr_dist_recv(from, &buf, &n));
+  c->got[from]++;
+  long k = -1;
+  case_rec *rec = NULL;
+  int rc = unpack_rec(buf, (const char *)buf + n, c->sw, &k, &rec);
+  free(buf);
+  if (rc < 0) {
+    rec_free(&rec);
+    return rc;
+  }
+  collector_put(c, k, rec);
+  return 0;
+}
+
+/* on the sweep's own thread: rank 0 takes what the other ranks have sent and folds every case
+ * whose turn it is; another rank posts its records in its case order */
+static int collector_drain(collector *c)
+{
+  const long ncase = c->sw->ncase, rank = gdr_dist_rank(), size = gdr_dist_size();
+  for (int from; rank == 0 && size > 1 && gdr_dist_probe(&from);) {
+    GDR_CALL(receive(c, from));
+  }
+  while (c->next < ncase) {
+    if (rank != 0 && c->next % size != rank) {
+      c->next++;
+      continue;
+    }
+    case_rec *rec = collector_take(c, c->next);
+    if (!rec) {
+      break;
+    }
+    int rc = 0;
+    if (rank == 0) {
+      rc = fold_rec(c, c->next, rec, 1);
+    } else {
+      wbuf b = {NULL, 0, 0, 0};
+      rc = pack_rec(c->sw, c->next, rec, c->nrow, 1, &b);
+      rc = rc < 0 ? (free(b.p), rc) : gdr_dist_post(b.p, b.n);
+      c->posted += rc == 0;
+    }
+    rec_free(&rec);
+    GDR_CALL(rc);
+    c->next++;
+  }
+  return 0;
+}
+
+/* after this rank's cases, with their agreed status: rank 0 receives and folds the others'
+ * records (after a failure it takes and drops whatever was posted), the others wait until
+ * theirs have gone; a failure here leaves the ranks out of step, so it ends the job */
+static int collector_finish(collector *c, int rc)
+{
+  const int rank = gdr_dist_rank(), size = gdr_dist_size();
+  const long ncase = c->sw->ncase;
+  int r2 = rc == 0 ? collector_drain(c) : 0;
+  while (r2 == 0 && rc == 0 && rank == 0 && c->next < ncase) {
+    r2 = receive(c, (int)(c->next % size));
+    r2 = r2 < 0 ? r2 : collector_drain(c);
+  }
+  if (r2 == 0 && rc < 0 && size > 1) {
+    long *posted = calloc((size_t)size, sizeof *posted);
+    r2 = posted ? gdr_dist_gather_long(c->posted, posted)
+                : gdr_error_push(GDR_ERR_NOMEM, __func__, __FILE__, __LINE__, "out of memory");
+    for (int p = 1; r2 == 0 && rank == 0 && p < size; p++) {
+      while (r2 == 0 && c->got[p] < posted[p]) {
+        void *buf;
+        size_t n;
+        r2 = gdr_dist_recv(p, &buf, &n);
+        free(buf);
+        c->got[p]++;
+      }
+    }
+    free(posted);
+  }
+  if (r2 == 0 && rank != 0) {
+    r2 = gdr_dist_wait_posted();
+  }
+  if (r2 < 0) {
+    gdr_dist_abort(r2);
+  }
+  return rc < 0 ? rc : r2;
+}
+
+/* rank 0 with a partial results directory: open them; on --resume the cases found there go
+ * into the fold (and the saved envelope into e). *start: the first case to cross. */
+static int collector_resume(collector *c, const work *w, long *start)
+{
+  *start = 0;
+  if (gdr_dist_rank() != 0 || !w->study || !w->study->partial) {
+    return 0;
+  }
+  const gdr_solve_opts *so = w->study;
+  psg_partial_found f;
+  GDR_CALL(psg_partial_open(so->partial, so->deck_sha256, w->step, c->sw->ncase, so->resume,
+                            c->sp->envelope, &c->part, &f));
+  int rc = 0;
+  for (long i = 0; i < f.n && rc == 0; i++) {
+    long k = -1;
+    case_rec *rec = NULL;
+    rc = unpack_rec(f.rec[i], f.rec[i] + f.len[i], c->sw, &k, &rec);
+    if (rc == 0 && k != i) {
+      rc = gdr_error_push(GDR_ERR_IO, __func__, __FILE__, __LINE__,
+                          "--resume: record %ld of the partial results is case %ld's", i + 1,
+                          k + 1);
+    }
+    rc = rc < 0 ? rc : fold_rec(c, k, rec, 0);
+    rec_free(&rec);
+  }
+  if (rc == 0 && f.env) {
+    rc = unpack_env(f.env, f.env + f.envlen, c->nrow, c->e);
+  }
+  if (rc == 0) {
+    c->next = *start = c->sw->resumed = f.n;
+  }
+  psg_partial_found_free(&f);
   return rc;
 }
 
-static void dist_free(dist_state *d, long ncase)
+/* ---- the cases ---- */
+
+/* crossing k on the set-up in w and r: its row, and its record to c */
+static int run_case(const gdr_model *m, const psg_spec *sp, const gdr_modal_result *modes,
+                    long k, psg_spec *cs, work *w, psg_result *r, collector *c)
 {
-  for (long k = 0; k < ncase; k++) {
-    if (d->fat_damage) {
-      free(d->fat_damage[k]);
-    }
-    if (d->fat_cycles) {
-      free(d->fat_cycles[k]);
-    }
+  long group;
+  int real;
+  const double t0 = gdr_timing_now();
+  psg_case_of(sp, k, cs, &group, &real);
+  GDR_CHECK(!w->study || w->study->test_fail_case != k + 1, GDR_ERR_NUMERIC,
+            "the test hook GIRDER_TEST_FAIL_CASE=%ld stops this case", k + 1);
+  GDR_CALL(psg_crossing(m, cs, modes, w, r));
+  psg_summarise(m, cs, r);
+  GDR_CALL(psg_result_check(m, r));
+  GDR_CALL(case_row(cs, r, k, group, real, c->sw));
+  case_rec *rec = NULL;
+  int rc = rec_take(sp, r, k, &rec);
+  psg_crossing_free(w, r);
+  if (rc < 0) {
+    rec_free(&rec);
+    return rc;
   }
-  free(d->fat_damage);
-  free(d->fat_cycles);
-  free(d->fat_elem);
-  free(d->fat_surf);
-  cycles_free(d->cyc, ncase);
-  memset(d, 0, sizeof *d);
+  c->sw->row[k].wall_s = gdr_timing_now() - t0;
+  collector_put(c, k, rec);
+  return 0;
 }
 
-/* the cases over the ranks (gdr_dist_size() > 1): each rank its own, the ranks agree on their
- * status (a failed case ends every rank with its message), rank 0 gathers and folds */
-static int dist_cases(const gdr_model *m, const psg_spec *sp, const gdr_modal_result *modes,
-                      psg_spec *cs, work *w, psg_result *r, sweep_env *e, psg_sweep_result *sw,
-                      gdr_progress *progress)
+/* ENVELOPE=NO: this rank's cases after its first on the run's threads, each worker with its
+ * own copy of the work and the result (the set-up shared and only read, the crossing's arrays
+ * its own); a case's record goes to the collector by its index, and the collector folds in case
+ * order, so the files are the same on any number of threads. */
+typedef struct case_job {
+  const gdr_model *m;
+  const psg_spec *sp;
+  const gdr_modal_result *modes;
+  work w;
+  psg_result r;
+  psg_spec *cs;
+  collector *c;
+  atomic_long *next;
+  atomic_int *failed;
+  long off, stride; /* the cases off + stride j, j = 1, 2, ... */
+  int own;          /* 1: the sweep's own thread (it drains the collector) */
+} case_job;
+
+static int case_job_run(void *arg)
 {
-  const long ncase = sw->ncase;
-  const int nrow = r->nrow;
-  dist_state d;
-  memset(&d, 0, sizeof d);
-  d.cyc = calloc((size_t)ncase, sizeof *d.cyc);
-  d.fat_damage = calloc((size_t)ncase, sizeof *d.fat_damage);
-  d.fat_cycles = calloc((size_t)ncase, sizeof *d.fat_cycles);
-  int rc = d.cyc && d.fat_damage && d.fat_cycles
-               ? 0
-               : gdr_error_push(GDR_ERR_NOMEM, __func__, __FILE__, __LINE__,
-                                "*PASSAGE SWEEP: out of memory for %ld cases", ncase);
-  if (rc == 0) {
-    rc = run_cases(m, sp, modes, cs, w, r, e, sw, progress, &d);
-  }
-  rc = gdr_dist_agree(rc);
-  if (rc == 0) { /* from here the ranks are in one exchange: a failure ends the job */
-    rc = gdr_dist_rank() == 0 ? collect_cases(sp, nrow, e, sw, &d)
-                              : send_cases(sp, nrow, e, sw, &d);
+  case_job *j = arg;
+  const long ncase = j->c->sw->ncase;
+  for (long k; !atomic_load(j->failed) &&
+                (k = j->off + j->stride * atomic_fetch_add(j->next, 1)) < ncase;) {
+    int rc = run_case(j->m, j->sp, j->modes, k, j->cs, &j->w, &j->r, j->c);
     if (rc < 0) {
-      gdr_dist_abort(rc);
+      psg_crossing_free(&j->w, &j->r);
+      atomic_store(j->failed, 1);
+      return case_failed(rc, j->sp, j->cs, k, ncase);
+    }
+    if (j->own && (rc = collector_drain(j->c)) < 0) {
+      atomic_store(j->failed, 1);
+      return rc;
     }
   }
-  dist_free(&d, ncase);
+  return 0;
+}
+
+static int parallel_cases(const gdr_model *m, const psg_spec *sp, const gdr_modal_result *modes,
+                          work *w, psg_result *r, long first, collector *c)
+{
+  const int nt = w->nthreads > GDR_THREADS_MAX ? GDR_THREADS_MAX : w->nthreads;
+  case_job *job = calloc((size_t)nt, sizeof *job);
+  int rc = 0;
+  GDR_CHECK_GOTO(rc, done, job, GDR_ERR_NOMEM, "*PASSAGE: out of memory for the cases");
+  atomic_long next;
+  atomic_int failed;
+  atomic_init(&next, 1);
+  atomic_init(&failed, 0);
+  for (int t = 0; t < nt; t++) {
+    job[t] = (case_job){m,     sp,      modes, *w,    *r, malloc(sizeof(psg_spec)), c, &next,
+                        &failed, first, gdr_dist_size(), t == 0};
+    job[t].w.progress = NULL;
+    GDR_CHECK_GOTO(rc, done, job[t].cs, GDR_ERR_NOMEM, "*PASSAGE: out of memory");
+  }
+  GDR_CALL_GOTO(rc, done, gdr_threads_run(nt, case_job_run, job, sizeof job[0]));
+done:
+  for (int t = 0; job && t < nt; t++) {
+    free(job[t].cs);
+  }
+  free(job);
+  return rc;
+}
+
+/* this rank's cases from start on (k mod ranks = rank): each in turn, or (ENVELOPE=NO, several
+ * threads) the first alone, which sizes the rows' tables, and then the others in parallel */
+static int run_cases(const gdr_model *m, const psg_spec *sp, const gdr_modal_result *modes,
+                     psg_spec *cs, work *w, psg_result *r, long start, collector *c)
+{
+  const long ncase = c->sw->ncase, size = gdr_dist_size(), rank = gdr_dist_rank();
+  const long first = start + ((rank - start) % size + size) % size;
+  /* the damage of an element set is summed in case order: those crossings run in turn, each
+   * on the run's threads */
+  const int parallel = !sp->envelope && !psg_fat_set(sp) && w->nthreads > 1 && ncase > 2;
+  for (long k = first; k < ncase && (!parallel || k == first); k += size) {
+    int rc = run_case(m, sp, modes, k, cs, w, r, c);
+    if (rc < 0) {
+      return case_failed(rc, sp, cs, k, ncase);
+    }
+    GDR_CALL(collector_drain(c));
+  }
+  if (parallel && first < ncase) {
+    GDR_CALL(parallel_cases(m, sp, modes, w, r, first, c));
+  }
+  return 0;
+}
+
+/* the cases of the sweep on this rank (every case outside MPI) from the first not in the
+ * partial results on, folded on rank 0; the ranks agree on the status before the exchange */
+static int sweep_cases(const gdr_model *m, const psg_spec *sp, const gdr_modal_result *modes,
+                       psg_spec *cs, work *w, psg_result *r, sweep_env *e, psg_sweep_result *sw,
+                       gdr_progress *progress)
+{
+  collector c;
+  memset(&c, 0, sizeof c);
+  c.sp = sp;
+  c.nrow = r->nrow;
+  c.e = e;
+  c.sw = sw;
+  c.progress = progress;
+  c.stop_after = w->study ? w->study->test_stop_after : 0;
+  c.ready = calloc((size_t)sw->ncase, sizeof *c.ready);
+  c.got = calloc((size_t)gdr_dist_size(), sizeof *c.got);
+  pthread_mutex_init(&c.lock, NULL);
+  long start = 0;
+  int rc = c.ready && c.got ? 0
+                            : gdr_error_push(GDR_ERR_NOMEM, __func__, __FILE__, __LINE__,
+                                             "*PASSAGE SWEEP: out of memory for %ld cases",
+                                             sw->ncase);
+  rc = rc < 0 ? rc : collector_resume(&c, w, &start);
+  rc = gdr_dist_agree(rc);
+  if (rc == 0) {
+    gdr_dist_bcast_long(&start);
+    c.next = start;
+    rc = run_cases(m, sp, modes, cs, w, r, start, &c);
+    rc = collector_finish(&c, gdr_dist_agree(rc));
+  }
+  for (long k = 0; c.ready && k < sw->ncase; k++) {
+    rec_free(&c.ready[k]);
+  }
+  free(c.ready);
+  free(c.got);
+  pthread_mutex_destroy(&c.lock);
+  psg_partial_close(&c.part);
   return rc;
 }
 
@@ -811,20 +941,22 @@ int psg_sweep_run(const gdr_model *m, const psg_spec *sp, const gdr_modal_result
   w->progress = NULL; /* the crossings' own phases stay quiet under the sweep's */
   gdr_progress_begin(progress, sp->stream.on ? "traffic: lorries" : "passage sweep: crossings",
                      ncase);
-  rc = gdr_dist_size() > 1 ? dist_cases(m, sp, modes, cs, w, r, &e, sw, progress)
-                            : run_cases(m, sp, modes, cs, w, r, &e, sw, progress, NULL);
+  rc = sweep_cases(m, sp, modes, cs, w, r, &e, sw, progress);
   gdr_progress_end(progress);
   w->progress = progress;
   sw->t_cases = gdr_timing_now() - t0;
+  GDR_CALL_GOTO(rc, done, rc);
+  psg_crossing_free(w, r);
+  if (gdr_dist_rank() != 0) { /* rank 0 alone holds the fold, and writes */
+    goto done;
+  }
   sw->ngroup = 0;
-  for (long k = 0; k < sw->ncase && rc == 0; k++) {
+  for (long k = 0; k < sw->ncase; k++) {
     sw->ngroup = sw->row[k].group + 1 > sw->ngroup ? sw->row[k].group + 1 : sw->ngroup;
   }
   if (psg_by_type(sp)) {
     sw->ngroup = sp->stream.ntypes;
   }
-  GDR_CALL_GOTO(rc, done, rc);
-  psg_crossing_free(w, r);
   GDR_CALL_GOTO(rc, done, env_into_result(sp, ncase, &e, r));
   psg_summarise(m, sp, r);
 done:

@@ -59,6 +59,8 @@ void psg_shell_flex(void *ctx, int nc, const double *x, const int *on, double *R
 typedef struct work {
   int nthreads; /* worker threads of the correction solves, their stresses and the envelope */
   gdr_progress *progress; /* the run's progress report (NULL: silent); borrowed */
+  const gdr_solve_opts *study; /* a study's partial results and test hooks (NULL: none) */
+  int step;               /* the step (from 0), naming its partial results */
   int *fat_of_live;       /* *FATIGUE with a set: the counted slot of each live row (of each
                              element surface for P1, SMISES), -1 none (psg_fatigue_rows) */
   int M, nd, nc, nfield;

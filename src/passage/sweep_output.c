@@ -456,4 +456,8 @@ void psg_sweep_report(const gdr_model *m, const psg_spec *sp, const psg_result *
           "  time [s]: setup %.3f (once), crossings %.3f (%.3f ... %.3f each); peak memory %.1f "
           "MiB\n",
           r->t_setup, sw->t_cases, tmin, tmax, gdr_timing_peak_rss_mib());
+  if (sw->resumed > 0) {
+    fprintf(log, "  --resume: %ld of the %ld %s from the partial results of the run before\n",
+            sw->resumed, sw->ncase, sp->stream.on ? "crossings" : "cases");
+  }
 }

@@ -9,6 +9,7 @@
 
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <sys/time.h>
 
 #include "girder/dist.h"
@@ -20,6 +21,7 @@
 #include "girder/modal.h"
 #include "girder/procedure.h"
 #include "girder/resultdir.h"
+#include "girder/sha256.h"
 #include "girder/timing.h"
 #include "girder/version.h"
 
@@ -217,6 +219,62 @@ static void slepc_or_studies(const gdr_model *model, const gdr_solve_opts *so)
   }
 }
 
+/* The digest of a deck: SHA-256 over each of its files' path and SHA-256, in the order read. */
+static int deck_digest(const gdr_deck *deck, char hex[65])
+{
+  gdr_sha256 s;
+  gdr_sha256_init(&s);
+  for (int i = 0; i < deck->nfiles; i++) {
+    char h[65];
+    long long size = 0;
+    GDR_CHECK(gdr_sha256_file(deck->files[i], h, &size) == 0, GDR_ERR_IO,
+              "cannot read %s for its digest", deck->files[i]);
+    gdr_sha256_update(&s, deck->files[i], strlen(deck->files[i]) + 1);
+    gdr_sha256_update(&s, h, 64);
+  }
+  unsigned char d[32];
+  gdr_sha256_final(&s, d);
+  gdr_sha256_hex(d, hex);
+  return 0;
+}
+
+/* Rank 0 before the first step: the studies' partial results go to partial (DIR.partial/,
+ * psg_partial); a run without --resume starts them again, one with --resume takes them when
+ * they are this deck's and refuses them when they are another's. */
+static int partial_prepare(const gdr_input *in, const char *partial, gdr_run_opts *opts)
+{
+  opts->solve.partial = partial;
+  GDR_CALL(deck_digest(in->deck, opts->solve.deck_sha256));
+  struct stat st;
+  const int there = stat(partial, &st) == 0;
+  if (!opts->solve.resume) {
+    if (there) {
+      GDR_CALL(gdr_resultdir_remove_tree(partial));
+    }
+    return 0;
+  }
+  char path[4300], got[80] = "";
+  snprintf(path, sizeof path, "%s/deck.sha256", partial);
+  FILE *f = there ? fopen(path, "r") : NULL;
+  if (!f) {
+    if (opts->log) {
+      fprintf(opts->log, "  --resume: no partial results in %s/: every case runs\n", partial);
+    }
+    return 0;
+  }
+  const int ok = fgets(got, sizeof got, f) != NULL;
+  fclose(f);
+  got[strcspn(got, "\n")] = '\0';
+  GDR_CHECK(ok && strcmp(got, opts->solve.deck_sha256) == 0, GDR_ERR_ARG,
+            "--resume: %s/ holds the partial results of another deck (its digest %s, this "
+            "deck's %s): run without --resume to start again", partial, ok ? got : "unreadable",
+            opts->solve.deck_sha256);
+  if (opts->log) {
+    fprintf(opts->log, "  --resume: the partial results in %s/ are this deck's\n", partial);
+  }
+  return 0;
+}
+
 int gdr_run_deck(const char *deck_path, const gdr_run_opts *opts_in)
 {
   int rc = 0;
@@ -242,6 +300,11 @@ int gdr_run_deck(const char *deck_path, const gdr_run_opts *opts_in)
   if (rc == 0) {
     rc = gdr_modal_check_solvers(in->model, &opts->solve);
   }
+  char partial[4200];
+  snprintf(partial, sizeof partial, "%s.partial", outdir);
+  if (rc == 0 && gdr_dist_rank() == 0) {
+    rc = partial_prepare(in, partial, &quiet);
+  }
   GDR_CALL_GOTO(rc, done, gdr_dist_agree(rc));
   const gdr_model *model = in->model;
   slepc_or_studies(model, &opts->solve);
@@ -258,6 +321,9 @@ int gdr_run_deck(const char *deck_path, const gdr_run_opts *opts_in)
     }
   }
   GDR_CALL_GOTO(rc, done, run_steps(in, outdir, opts, t_start));
+  if (opts->solve.partial) { /* the run is whole: its partial results are not needed */
+    (void)gdr_resultdir_remove_tree(partial);
+  }
   if (opts->log) {
     fprintf(opts->log, "  total %.3f s, peak memory %.1f MiB; results in %s/\n",
             gdr_timing_now() - t0, gdr_timing_peak_rss_mib(), outdir);

@@ -96,6 +96,14 @@ void gdr_solve_opts_from_env(gdr_solve_opts *o)
   if (env && atoi(env) > 0) {
     o->eigen_chunk = atoi(env);
   }
+  env = getenv("GIRDER_TEST_FAIL_CASE"); /* test hooks (tools/check_mpi_studies.sh) */
+  if (env && atol(env) > 0) {
+    o->test_fail_case = atol(env);
+  }
+  env = getenv("GIRDER_TEST_STOP_AFTER");
+  if (env && atol(env) > 0) {
+    o->test_stop_after = atol(env);
+  }
 }
 
 double gdr_eigen_freq_hz(double lambda)

@@ -17,6 +17,7 @@
 
 #include "girder/box_girder.h"
 #include "girder/csv.h"
+#include "girder/dist.h"
 #include "girder/error.h"
 #include "girder/params.h"
 #include "girder/progress.h"
@@ -1431,7 +1432,8 @@ typedef struct sweep {
   gdr_road *unit;         /* nreal unit-level (G_d(n0) = 1 m^3) realisations */
   gdr_vbi_row *rows;
   long ncase;
-  atomic_long next;       /* next case to run */
+  atomic_long next;       /* next case to run: off + stride next (this rank's, dist.h) */
+  long off, stride;
   atomic_int failed;      /* a case failed: take no more */
   gdr_progress *progress; /* cases done, for a long sweep (NULL: silent) */
 } sweep;
@@ -1538,7 +1540,7 @@ static int sweep_job_run(void *arg)
   sweep_job *job = arg;
   sweep *sw = job->sw;
   while (!atomic_load(&sw->failed)) {
-    long i = atomic_fetch_add(&sw->next, 1);
+    long i = sw->off + sw->stride * atomic_fetch_add(&sw->next, 1);
     if (i >= sw->ncase) {
       break;
     }
@@ -1553,7 +1555,36 @@ static int sweep_job_run(void *arg)
   return 0;
 }
 
-/* every case on nthreads workers (0 = 2); a failed case is named with its card */
+/* girder-mpi: the other ranks' rows to rank 0, each rank's in case order (their cases are
+ * k mod ranks = rank); a failed transfer ends the job */
+static int sweep_gather(sweep *sw)
+{
+  const int rank = gdr_dist_rank(), size = gdr_dist_size();
+  if (rank != 0) {
+    long n = 0;
+    for (long i = rank; i < sw->ncase; i += size) {
+      sw->rows[n++] = sw->rows[i]; /* packed in place: this rank's alone are read after */
+    }
+    return gdr_dist_send(sw->rows, sizeof sw->rows[0] * (size_t)n);
+  }
+  for (int p = 1; p < size; p++) {
+    void *buf;
+    size_t n;
+    GDR_CALL(gdr_dist_recv(p, &buf, &n));
+    const gdr_vbi_row *got = buf;
+    long j = 0;
+    for (long i = p; i < sw->ncase && (size_t)(j + 1) * sizeof *got <= n; i += size) {
+      sw->rows[i] = got[j++];
+    }
+    free(buf);
+    GDR_CHECK(n == (size_t)j * sizeof *got, GDR_ERR_IO,
+              "*VBI SWEEP: rank %d sent %zu bytes of rows, not %ld rows", p, n, j);
+  }
+  return 0;
+}
+
+/* every case on nthreads workers (0 = 2), in girder-mpi this rank's cases; a failed case is
+ * named with its card, on every rank */
 static int sweep_run_cases(const gdr_deck *d, const gdr_deck_card *c, sweep *sw, int nthreads)
 {
   sweep_job jobs[GDR_THREADS_MAX];
@@ -1564,6 +1595,8 @@ static int sweep_run_cases(const gdr_deck *d, const gdr_deck_card *c, sweep *sw,
   }
   atomic_init(&sw->next, 0);
   atomic_init(&sw->failed, 0);
+  sw->off = gdr_dist_rank();
+  sw->stride = gdr_dist_size();
   gdr_progress_begin(sw->progress, "sweep cases", sw->ncase);
   int rc = gdr_threads_run(nth, sweep_job_run, jobs, sizeof jobs[0]);
   gdr_progress_end(sw->progress);
@@ -1581,7 +1614,15 @@ static int sweep_run_cases(const gdr_deck *d, const gdr_deck_card *c, sweep *sw,
                            "damping %g, headway %g m) failed: %s",
                            idx + 1, row->speed_kmh, row->road, row->seed, row->mass_factor,
                            row->damping, row->headway, gdr_status_name(rc));
-    return keeps_status(rc) ? rc : e;
+    rc = keeps_status(rc) ? rc : e;
+  }
+  GDR_CALL(gdr_dist_agree(rc));
+  if (sw->stride > 1) {
+    rc = sweep_gather(sw);
+    if (rc < 0) {
+      gdr_dist_abort(rc);
+    }
+    GDR_CALL(rc);
   }
   return 0;
 }

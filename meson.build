@@ -104,4 +104,13 @@ else
          args : [meson.project_build_root()], depends : [girder_exe, girder_mpi_exe],
          timeout : 300, suite : 'cli', is_parallel : false)
   endif
+  # studies over MPI ranks (mpirun -n 2 and 3) and --resume give the serial files byte for byte,
+  # a failing case ends every rank; the serial parts alone without girder-mpi
+  studies_deps = [girder_exe]
+  if have_slepc
+    studies_deps += [girder_mpi_exe]
+  endif
+  test('studies_mpi', find_program('tools/check_studies_mpi.sh'),
+       args : [meson.project_build_root()], depends : studies_deps, timeout : 300,
+       suite : 'cli', is_parallel : false)
 endif

@@ -202,16 +202,21 @@ done:
   return rc;
 }
 
-/* girder-mpi with a deck that asks for the distributed frequency solve: the ranks but 0 serve
- * it (they do not return from here) and rank 0 runs the studies alone */
-static void slepc_or_studies(const gdr_model *model, const gdr_solve_opts *so)
+/* girder-mpi with a deck that asks for the distributed frequency solve: the ranks but 0 drop
+ * the deck and serve the solves (they do not return from here), and rank 0 runs the studies
+ * alone */
+static void slepc_or_studies(gdr_input **in, const gdr_solve_opts *so)
 {
   if (gdr_dist_size() == 1) {
     return;
   }
+  const gdr_model *model = (*in)->model;
   for (int k = 0; k < model->nsteps; k++) {
     if (model->steps[k].kind == GDR_STEP_FREQUENCY &&
         gdr_modal_eigen_method(&model->steps[k], so) == GDR_EIGEN_SLEPC) {
+      if (gdr_dist_rank() != 0) {
+        gdr_input_destroy(in);
+      }
       gdr_slepc_serve();
       gdr_dist_set_alone();
       return;
@@ -306,8 +311,8 @@ int gdr_run_deck(const char *deck_path, const gdr_run_opts *opts_in)
     rc = partial_prepare(in, partial, &quiet);
   }
   GDR_CALL_GOTO(rc, done, gdr_dist_agree(rc));
+  slepc_or_studies(&in, &opts->solve);
   const gdr_model *model = in->model;
-  slepc_or_studies(model, &opts->solve);
   double t_read = gdr_timing_now() - t0;
   if (opts->log) {
     fprintf(opts->log, "girder: %s\n", deck_path);

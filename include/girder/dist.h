@@ -15,9 +15,6 @@
 int gdr_dist_rank(void);
 int gdr_dist_size(void);
 
-/* 1 when case k is this rank's. */
-int gdr_dist_mine(long k);
-
 /* Collective: rc of every rank compared. 0 when every rank had 0; otherwise the status of the
  * lowest failing rank, whose error chain (its messages) replaces the chain of every other rank,
  * so that rank 0 prints the failing rank's message. */

@@ -10,12 +10,6 @@ int gdr_dist_rank(void) { return 0; }
 
 int gdr_dist_size(void) { return 1; }
 
-int gdr_dist_mine(long k)
-{
-  (void)k;
-  return 1;
-}
-
 int gdr_dist_agree(int rc) { return rc; }
 
 int gdr_dist_send(const void *buf, size_t n)

@@ -49,8 +49,6 @@ int gdr_dist_size(void)
   return s;
 }
 
-int gdr_dist_mine(long k) { return k % gdr_dist_size() == gdr_dist_rank(); }
-
 void gdr_dist_set_alone(void) { alone = 1; }
 
 void gdr_dist_abort(int rc)

@@ -582,20 +582,22 @@ static case_rec *collector_take(collector *c, long k)
   return rec;
 }
 
-/* the partial results after case k: its record, then the envelope over cases 0 ... k */
+/* the partial results after case k: its record, then the envelope over cases 0 ... k when it
+ * is due (and before the test hook's kill) */
 static int save_case(collector *c, long k, const case_rec *rec)
 {
   wbuf b = {NULL, 0, 0, 0};
+  const int stop = c->stop_after > 0 && k + 1 == c->stop_after;
   int rc = pack_rec(c->sw, k, rec, c->nrow, 0, &b);
   rc = rc < 0 ? rc : psg_partial_add(c->part, b.p, b.n);
-  if (rc == 0 && c->sp->envelope) {
+  if (rc == 0 && c->sp->envelope && (stop || psg_partial_envelope_due(c->part))) {
     b.n = 0;
     rc = pack_env(c->e, c->nrow, &b);
     rc = rc < 0 ? rc : psg_partial_envelope(c->part, k + 1, b.p, b.n);
   }
   free(b.p);
   GDR_CALL(rc);
-  if (c->stop_after > 0 && k + 1 == c->stop_after) { /* the test hook: a kill, here */
+  if (stop) { /* the test hook: a kill, here */
     fflush(NULL);
     raise(SIGKILL);
   }
@@ -739,8 +741,9 @@ static int collector_resume(collector *c, const work *w, long *start)
   }
   const gdr_solve_opts *so = w->study;
   psg_partial_found f;
-  GDR_CALL(psg_partial_open(so->partial, so->deck_sha256, w->step, c->sw->ncase, so->resume,
-                            c->sp->envelope, &c->part, &f));
+  GDR_CALL(psg_partial_open(so->partial, so->deck_sha256, w->step, c->sw->ncase,
+                            sizeof(psg_case_row) + sizeof(psg_daf), so->resume, c->sp->envelope,
+                            &c->part, &f));
   int rc = 0;
   for (long i = 0; i < f.n && rc == 0; i++) {
     long k = -1;

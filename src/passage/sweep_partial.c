@@ -8,10 +8,12 @@
 #include <unistd.h>
 
 #include "girder/error.h"
-#include "girder/file.h"
+#include "girder/timing.h"
+#include "girder/version.h"
 
 struct psg_partial {
   FILE *f;            /* step-<k>.cases, open for appending */
+  double t_env;       /* when the envelope was last written [s] */
   char cases[4200];   /* its path */
   char env[4200];     /* step-<k>.envelope */
   char header[200];   /* the first line of both */
@@ -173,8 +175,8 @@ static int write_digest(const char *dir, const char *sha)
   return 0;
 }
 
-int psg_partial_open(const char *dir, const char *sha, int step, long ncase, int resume,
-                     int envelope, psg_partial **out, psg_partial_found *found)
+int psg_partial_open(const char *dir, const char *sha, int step, long ncase, size_t rec_size,
+                     int resume, int envelope, psg_partial **out, psg_partial_found *found)
 {
   memset(found, 0, sizeof *found);
   *out = NULL;
@@ -182,8 +184,9 @@ int psg_partial_open(const char *dir, const char *sha, int step, long ncase, int
   GDR_CHECK(p, GDR_ERR_NOMEM, "out of memory");
   snprintf(p->cases, sizeof p->cases, "%s/step-%d.cases", dir, step + 1);
   snprintf(p->env, sizeof p->env, "%s/step-%d.envelope", dir, step + 1);
-  snprintf(p->header, sizeof p->header, "girder partial results 1, deck %s, step %d, %ld cases\n",
-           sha, step + 1, ncase);
+  snprintf(p->header, sizeof p->header,
+           "girder %s partial results, record %zu, deck %s, step %d, %ld cases\n", gdr_version(),
+           rec_size, sha, step + 1, ncase);
   int rc = 0;
   long end = 0, covers = -1;
   if (resume) {
@@ -225,6 +228,11 @@ int psg_partial_add(psg_partial *p, const void *rec, size_t n)
   return 0;
 }
 
+int psg_partial_envelope_due(const psg_partial *p)
+{
+  return p->t_env == 0.0 || gdr_timing_now() - p->t_env >= PSG_PARTIAL_ENV_INTERVAL;
+}
+
 int psg_partial_envelope(psg_partial *p, long ncases, const void *env, size_t n)
 {
   char tmp[4300];
@@ -237,5 +245,6 @@ int psg_partial_envelope(psg_partial *p, long ncases, const void *env, size_t n)
            fwrite(&len, sizeof len, 1, f) == 1 && fwrite(env, 1, n, f) == n;
   ok = fclose(f) == 0 && ok;
   GDR_CHECK(ok && rename(tmp, p->env) == 0, GDR_ERR_IO, "cannot write %s", p->env);
+  p->t_env = gdr_timing_now();
   return 0;
 }

@@ -9,7 +9,7 @@
 #  3. --resume: a run killed after 3 cases (the test hook GIRDER_TEST_STOP_AFTER=3 sends the
 #     process SIGKILL once 3 cases of a study are in DIR.partial/), resumed under mpirun -n 2 and
 #     killed again in the next study, then resumed by girder: the serial run's files, and each
-#     resumed study says how many cases it took;
+#     resumed study says how many cases it took (the sweep those its saved envelope covers);
 #  4. --resume refuses the partial results of another deck.
 # Without girder-mpi in BUILD_DIR the serial parts of 3 and 4 run.
 # Usage: tools/check_studies_mpi.sh BUILD_DIR   (run by the test suite)
@@ -72,9 +72,12 @@ set -e
 grep -q -- "--resume: 3 of the 6 cases from the partial" "$tmp/res2.log" ||
   { cat "$tmp/res2.log"; fail "the first resume did not take 3 cases"; }
 "$build/girder" run "$deck" -o "$tmp/res" --resume >"$tmp/res3.log"
-grep -q -- "--resume: 6 of the 6 cases" "$tmp/res3.log" &&
+# the sweep's envelope is saved with its first case after a resume and then every 2 s (the
+# test hook saves it before its kill): the second resume takes the cases it covers, 4 (the
+# records of cases 5 and 6 dropped) unless a case took 2 s; the stream has no envelope
+grep -q -E -- "--resume: [456] of the 6 cases" "$tmp/res3.log" &&
   grep -q -- "--resume: 3 of the 7 crossings" "$tmp/res3.log" ||
-  { cat "$tmp/res3.log"; fail "the second resume did not take 6 and 3 cases"; }
+  { cat "$tmp/res3.log"; fail "the second resume did not take 4 to 6 and 3 cases"; }
 same "$tmp/serial" "$tmp/res"
 [ ! -e "$tmp/res.partial" ] || fail "the whole run left its partial results"
 

@@ -84,13 +84,13 @@ EOD
 done
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OPENBLAS_NUM_THREADS=1 \
   OMP_NUM_THREADS=1
-echo "$(nproc) cores; times in s, memory in MiB (rank 0's); $N lorries; --threads $THREADS"
+echo "$(nproc --all) cores; times in s, memory in MiB (rank 0's); $N lorries; --threads $THREADS"
 echo "load before: $(uptime)"
 printf "%-9s %-5s %-3s %6s %8s %8s %9s %9s %8s %7s\n" case ranks run cases setup crossings \
   per_case Mrowstep/s total rss
 for c in $CASES; do
-  for p in $RANKS; do
   for r in $(seq "$REP"); do
+  for p in $RANKS; do # the rank counts in turn, so that each repeat sees about the same load
     rm -rf "$tmp/out"
     cmd=("$GIRDER" run "$tmp/$c.inp" -o "$tmp/out" --threads "$THREADS")
     if [ "$p" != 0 ]; then # the ranks' wall time: mpirun's

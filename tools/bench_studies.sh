@@ -8,9 +8,10 @@
 #  3. flm4-set: case 2 with ENVELOPE=NO: the damage of every element surface from the counted
 #     rows alone, without the envelope;
 #  4. flm4-mon: the same stream with ENVELOPE=NO, the damage at the two monitors only.
-# For each: wall time, the set-up and crossing times the program prints, peak RSS (the program's
-# own figure: rank 0's under mpirun); the crossings'
-# rate in row-steps per second (stress rows x time steps of all crossings / crossing time).
+# For each: wall time, CPU time (user + system of the program, or of mpirun and its ranks), the
+# set-up and crossing times the program prints (rank 0's), peak RSS (the program's own figure:
+# rank 0's under mpirun); the crossings' rate in row-steps per second (stress rows x time steps
+# of all crossings / crossing time).
 # Usage: tools/bench_studies.sh [-n LORRIES] [-r REPEATS] [-b BUILD_DIR] [-c CASES] [-s REAL]
 #                               [-t THREADS] [-m "RANKS ..."]
 #   -n  lorries of the streams (default 1000)
@@ -86,8 +87,8 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OPENBLAS_NUM_TH
   OMP_NUM_THREADS=1
 echo "$(nproc --all) cores; times in s, memory in MiB (rank 0's); $N lorries; --threads $THREADS"
 echo "load before: $(uptime)"
-printf "%-9s %-5s %-3s %6s %8s %8s %9s %9s %8s %7s\n" case ranks run cases setup crossings \
-  per_case Mrowstep/s total rss
+printf "%-9s %-5s %-3s %6s %8s %8s %9s %9s %8s %8s %7s\n" case ranks run cases setup crossings \
+  per_case Mrowstep/s total cpu rss
 for c in $CASES; do
   for r in $(seq "$REP"); do
   for p in $RANKS; do # the rank counts in turn, so that each repeat sees about the same load
@@ -97,7 +98,7 @@ for c in $CASES; do
       cmd=(mpirun --oversubscribe -n "$p" -x OMP_THREAD_LIMIT "$BUILD/girder-mpi" run "$tmp/$c.inp"
            -o "$tmp/out" --threads "$THREADS")
     fi
-    out=$(OMP_THREAD_LIMIT=$THREADS /usr/bin/time -f "RSS %M WALL %e" "${cmd[@]}" 2>&1)
+    out=$(OMP_THREAD_LIMIT=$THREADS /usr/bin/time -f "RSS %M WALL %e CPU %U %S" "${cmd[@]}" 2>&1)
     # stress rows (18 per element) x the time steps of every crossing (the steps column)
     rows=$(awk '/model:/ { print 18 * $4; exit }' <<<"$out")
     [ "$c" = flm4-mon ] && rows=0 # no envelope: no stress rows
@@ -110,10 +111,10 @@ for c in $CASES; do
       /crossings [0-9.]+ \(/ { gsub("\\(", ""); for (i = 1; i <= NF; i++) {
           if ($i == "setup") s = $(i + 1); if ($i == "crossings") x = $(i + 1) } }
       /sweep: [0-9]+ crossings|traffic: [0-9]+ lorries/ { n = $2 }
-      /^RSS/ { wall = $4 }
+      /^RSS/ { wall = $4; cpu = $6 + $7 }
       /^  total [0-9.]+ s, peak memory/ { rss = $6 }
-      END { printf "%-9s %-5s %-3s %6d %8.3f %8.2f %9.4f %9.0f %8.2f %7.1f\n", c, p, r, n, s, x,
-              x / n, rows * steps / x / 1e6, wall, rss }'
+      END { printf "%-9s %-5s %-3s %6d %8.3f %8.2f %9.4f %9.0f %8.2f %8.2f %7.1f\n", c, p, r, n, s,
+              x, x / n, rows * steps / x / 1e6, wall, cpu, rss }'
   done
   done
 done

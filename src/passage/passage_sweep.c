@@ -1,8 +1,11 @@
-/* passage_sweep.c — a *PASSAGE step with a *PASSAGE SWEEP: one set-up (psg_setup: lanes,
- * correction fields, modal and correction stress fields), then every case's crossing
- * (psg_crossing) on it in case order, each folded into its row (DAFs, extremes, contact), the
- * envelope over the cases (with the case of every extreme) and, with *FATIGUE, the damage and
- * cycles summed over the cases (each case one crossing). */
+/* passage_sweep.c — a *PASSAGE step with a *PASSAGE SWEEP (or a *TRAFFIC stream): one set-up
+ * (psg_setup: lanes, correction fields, modal and correction stress fields), then every case's
+ * crossing (psg_crossing) on it, each summarised into its row (DAFs, extremes, contact) and a
+ * record of what the sums take; rank 0 folds the records in case order into the envelope over
+ * the cases (with the case of every extreme) and, with *FATIGUE, the damage and cycles summed
+ * over the cases (each case one crossing), and saves them as partial results (sweep_partial.h).
+ * In girder-mpi the cases are shared between the ranks (dist.h): case k is rank k mod N's, and
+ * its record goes to rank 0 when it is done. */
 #include <math.h>
 #include <pthread.h>
 #include <signal.h>

@@ -8,9 +8,12 @@
 #include "passage_internal.h"
 #include "passage_work.h"
 
-/* Every case of sp->sweep crossed on the set-up in w and r (psg_setup done), in case order:
- * *out their rows; r then holds the envelope over the cases (time indices: the cases) and, with
- * *FATIGUE, the damage and cycles summed over them. An error names the case. */
+/* Every case of sp->sweep crossed on the set-up in w and r (psg_setup done), folded in case
+ * order: *out their rows; r then holds the envelope over the cases (time indices: the cases)
+ * and, with *FATIGUE, the damage and cycles summed over them. In girder-mpi each rank crosses
+ * its cases and rank 0 alone holds the rows and the sums afterwards. With w->study->partial
+ * the cases are saved there as they are folded and, with resume, those found there are taken
+ * (sweep_partial.h). Collective in girder-mpi; an error names the case, on every rank. */
 int psg_sweep_run(const gdr_model *m, const psg_spec *sp, const gdr_modal_result *modes, work *w,
                   psg_result *r, psg_sweep_result **out);
 void psg_sweep_result_free(psg_sweep_result **sw);

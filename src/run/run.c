@@ -305,8 +305,12 @@ int gdr_run_deck(const char *deck_path, const gdr_run_opts *opts_in)
   if (rc == 0) {
     rc = gdr_modal_check_solvers(in->model, &opts->solve);
   }
-  char partial[4200];
-  snprintf(partial, sizeof partial, "%s.partial", outdir);
+  char partial[4200]; /* DIR.partial beside DIR (DIR/ names the same directory) */
+  size_t nout = strlen(outdir);
+  while (nout > 1 && outdir[nout - 1] == '/') {
+    nout--;
+  }
+  snprintf(partial, sizeof partial, "%.*s.partial", (int)nout, outdir);
   if (rc == 0 && gdr_dist_rank() == 0) {
     rc = partial_prepare(in, partial, &quiet);
   }

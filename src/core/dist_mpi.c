@@ -1,15 +1,21 @@
 /* dist_mpi.c — dist.h over MPI_COMM_WORLD, in girder-mpi (in place of dist.c). MPI is started
- * by gdr_slepc_init (eigen_slepc.c) before the deck is read; without it this is one process. */
+ * by gdr_slepc_init (eigen_slepc.c) before the deck is read; without it this is one process.
+ * A rank that waits for the others (the agreement after its cases, the last records) does not
+ * spin on a core as MPI's blocking calls do, but tests its request and sleeps between tests
+ * (DIST_POLL_NS), so that the ranks still crossing have the cores. */
 #include <mpi.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "girder/dist.h"
 #include "girder/error.h"
 
 static int alone;
+
+#define DIST_POLL_NS 200000L /* between two tests of a request that is not done [ns] */
 
 /* The error chain as it crosses ranks: codes, lines and messages (the function and file names
  * are addresses of the sending process). */
@@ -71,6 +77,22 @@ static void mpi_failed(const char *what)
   exit(1);
 }
 
+/* until the n requests r are done, testing them every DIST_POLL_NS */
+static void wait_idle(int n, MPI_Request *r, const char *what)
+{
+  const struct timespec pause = {0, DIST_POLL_NS};
+  for (;;) {
+    int done = 0;
+    if (MPI_Testall(n, r, &done, MPI_STATUSES_IGNORE) != MPI_SUCCESS) {
+      mpi_failed(what);
+    }
+    if (done) {
+      return;
+    }
+    nanosleep(&pause, NULL);
+  }
+}
+
 int gdr_dist_agree(int rc)
 {
   const int size = gdr_dist_size(), rank = gdr_dist_rank();
@@ -78,9 +100,11 @@ int gdr_dist_agree(int rc)
     return rc;
   }
   int mine = rc < 0 ? rank : size, first = size;
-  if (MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD) != MPI_SUCCESS) {
+  MPI_Request req;
+  if (MPI_Iallreduce(&mine, &first, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD, &req) != MPI_SUCCESS) {
     mpi_failed("the agreement on a step's status");
   }
+  wait_idle(1, &req, "the agreement on a step's status");
   if (first == size) {
     return 0;
   }
@@ -144,10 +168,11 @@ int gdr_dist_recv(int from, void **buf, size_t *n)
   uint64_t len = 0;
   *buf = NULL;
   *n = 0;
-  if (MPI_Recv(&len, 1, MPI_UINT64_T, from, 1, MPI_COMM_WORLD, MPI_STATUS_IGNORE) !=
-      MPI_SUCCESS) {
+  MPI_Request req;
+  if (MPI_Irecv(&len, 1, MPI_UINT64_T, from, 1, MPI_COMM_WORLD, &req) != MPI_SUCCESS) {
     mpi_failed("a case's size from a rank");
   }
+  wait_idle(1, &req, "a case's size from a rank");
   char *p = malloc((size_t)len + 1);
   if (!p) {
     gdr_error_push(GDR_ERR_NOMEM, __func__, __FILE__, __LINE__,
@@ -186,9 +211,7 @@ static void post_reap(int all)
   for (long i = 0; i < post_n; i++) {
     int done = 0;
     if (all) {
-      if (MPI_Waitall(2, post_q[i].req, MPI_STATUSES_IGNORE) != MPI_SUCCESS) {
-        mpi_failed("a case's results to rank 0");
-      }
+      wait_idle(2, post_q[i].req, "a case's results to rank 0");
       done = 1;
     } else if (MPI_Testall(2, post_q[i].req, &done, MPI_STATUSES_IGNORE) != MPI_SUCCESS) {
       mpi_failed("a case's results to rank 0");
@@ -272,7 +295,12 @@ int gdr_dist_gather_long(long v, long *all)
 
 void gdr_dist_barrier(void)
 {
-  if (gdr_dist_size() > 1 && MPI_Barrier(MPI_COMM_WORLD) != MPI_SUCCESS) {
+  MPI_Request req;
+  if (gdr_dist_size() == 1) {
+    return;
+  }
+  if (MPI_Ibarrier(MPI_COMM_WORLD, &req) != MPI_SUCCESS) {
     mpi_failed("the barrier before the end");
   }
+  wait_idle(1, &req, "the barrier before the end");
 }

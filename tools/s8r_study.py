@@ -16,8 +16,9 @@ only:
 Every run's modes are matched to the reference's first N by shape (MAC of the translations at
 each run's nodes against the nearest node of the reference mesh at the same station x), pairs by
 decreasing MAC, each mode once. Per run: equations, the frequency step's time (assembly, factor
-and eigen solve as girder prints them; the median of --repeat runs), the error of each matched
-mode against the reference, their RMS and largest.
+and eigen solve as girder prints them, asking for the N modes compared; the median of --repeat
+runs; the modes for the matching, 10 more, come from one further run), the error of each
+matched mode against the reference, their RMS and largest.
 
 Output: OUT.csv (one row per reference mode: the reference, and per run its frequency, error
 and MAC) and a summary per run on stdout.
@@ -78,9 +79,11 @@ def set_modes(text, nmodes):
     return "\n".join(out)
 
 
-def run(girder, text, name, work, env, repeat, reuse):
-    """Run the deck repeat times (reuse: read the results and times an earlier run left in
-    work): its equations, frequency step times, frequencies, node coordinates and mode shapes."""
+def run(girder, text, name, work, env, repeat, reuse, timed=None):
+    """Run the deck: repeat timed runs of `timed` (the same deck asking the compared number of
+    modes; None: text itself), then text once for the results if it differs (it asks more modes
+    for the matching; reuse: read the results and times an earlier call left in work). Returns
+    its equations, frequency step times, frequencies, node coordinates and mode shapes."""
     path = os.path.join(work, name + ".inp")
     tpath = os.path.join(work, name + ".times")
     step = os.path.join(work, name, "step-1")
@@ -89,16 +92,21 @@ def run(girder, text, name, work, env, repeat, reuse):
             neq, *times = [float(v) for v in f.read().split()]
         neq = int(neq)
     else:
-        with open(path, "w") as f:
-            f.write(text)
         times = []
+        tp = os.path.join(work, name + "-timed.inp")
+        with open(tp if timed else path, "w") as f:
+            f.write(timed or text)
         for r in range(repeat):
-            step, _, neq, log = refine.run_level(girder, path, os.path.join(work, name), None,
-                                                 env)
+            step, _, neq, log = refine.run_level(girder, tp if timed else path,
+                                                 os.path.join(work, name), None, env)
             m = STEP_TIME.search(log)
             if not m:
                 raise SystemExit("s8r_study.py: no frequency step times in the log of %s" % name)
             times.append(sum(float(g) for g in m.groups()))
+        if timed:
+            with open(path, "w") as f:
+                f.write(text)
+            step, _, neq, _ = refine.run_level(girder, path, os.path.join(work, name), None, env)
         with open(tpath, "w") as f:
             f.write(" ".join(str(v) for v in [neq] + times) + "\n")
     freqs, _ = refine.read_freqs(os.path.join(step, "frequencies.csv"))
@@ -187,9 +195,10 @@ def main():
     lev = {}
     for f in (1, 2, 4):
         print("S4R x%d ..." % f, flush=True)
+        timed = refine.refine_deck(text, f, nm, (nx, c, k, w)) if f == 2 else None
         lev[f] = run(a.girder, refine.refine_deck(text, f, nm if f == 1 else extra,
                                                   (nx, c, k, w)),
-                     "s4r-x%d" % f, work, env, a.repeat if f < 4 else 1, a.reuse)
+                     "s4r-x%d" % f, work, env, a.repeat if f < 4 else 1, a.reuse, timed)
     split = {"N CANTILEVER": c, "N BAY": k, "N WEB": w, "NAROUND": None}
     same_mesh = dict(split, **{"TYPE": "S8R"})
     naround = 2 * c + 4 * k + 3 * w  # the deck's own split around (three webs, two cells)
@@ -199,7 +208,7 @@ def main():
     for name, ch in (("s8r-same-mesh", same_mesh), ("s8r-same-dof", same_dof)):
         print("%s ..." % name, flush=True)
         runs.append(run(a.girder, set_modes(with_card(text, ch), extra), name, work, env,
-                        a.repeat, a.reuse))
+                        a.repeat, a.reuse, set_modes(with_card(text, ch), nm)))
     ref = lev[4]
     fref = []
     m12, m14 = match(ref, lev[1], nm), match(ref, lev[2], nm)

@@ -196,7 +196,7 @@ static const gdr_param_spec box_spec[BP_COUNT + 1] = {
     [BP_TYPE] = {"TYPE", GDR_PK_WORD, 0, NOLIM, "S4R|S4|S8R", NULL, "S4R",
                  "shell element: S4R (reduced integration, hourglass-stabilised), S4 (full "
                  "integration) or S8R (8-node, the same NX x NAROUND elements with a node at the "
-                 "middle of every edge: three times the nodes; not for *PASSAGE)"},
+                 "middle of every edge: three times the nodes)"},
     [BP_BEARINGS] = {"BEARINGS", GDR_PK_WORD, 0, NOLIM, "WEBS|OUTER", NULL, "WEBS",
                      "bearings at the web feet of every support line (both end sections of a "
                      "single span): under every web (WEBS) or under the two outer webs (OUTER)"},

@@ -16,22 +16,7 @@ quads are refused (their second triangles would not be a range). Standard librar
 import math
 import sys
 
-
-def card_name(line):
-    return line[1:].split(",")[0].strip().upper()
-
-
-def param(line, name):
-    for p in line.split(",")[1:]:
-        k, _, v = p.partition("=")
-        if k.strip().upper() == name:
-            return v.strip()
-    return None
-
-
-def is_data(line):
-    s = line.strip()
-    return s != "" and not s.startswith("*")
+from deckfile import card_name, is_data, param
 
 
 def read_nodes_and_ids(lines):

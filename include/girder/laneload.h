@@ -1,6 +1,6 @@
 /* laneload.h — a wheel/axle force spread over a lane of the deck: a line load across the lane
  * (width b) at a position along it, distributed to the nodes of the loaded deck elements with
- * their bilinear shape functions (consistent nodal loads, vertical, downwards).
+ * their shape functions (consistent nodal loads, vertical, downwards).
  *
  * A lane is a path on the deck; along it lie the "samples" at which the unit load is built, and
  * between two samples the load is (1 - s) g_i + s g_{i+1}, s the fraction of the way. Two kinds:
@@ -9,14 +9,17 @@
  *   cantilevers are; their edge lines are the "stations" x_0 < x_1 < ..., shared by every lane,
  *   and a station's load goes to the nodes of its edges (each edge once) — which for rectangles
  *   with edges along x and y is exactly the consistent load of the line load inside the element
- *   (N = L(xi) M(eta)).
+ *   (N = L(xi) M(eta)). S3 and S8R decks take paths.
  * - Paths (gdr_laneload_create_paths): any polyline over any deck mesh, skewed, curved or
  *   imported. The samples are where the centre line (and the wheel lines) cross the edges of the
  *   loaded elements (the kinks of the consistent load), the line load runs across the path (along its plan
  *   normal) and is integrated element by element over the parts of it inside each one (3 Gauss
  *   points), on the highest loaded element under each point, so that a vehicle loads the top
  *   slab, not the bottom flange under it. On a straight lane over such a rectangular mesh both
- *   give the same loads. */
+ *   give the same loads. On S8R the centre line's (and wheel lines') crossings of the lines
+ *   through opposite midside nodes are samples too, so that the midside nodes of the edges
+ *   along the lane are loaded at samples; between samples the S8R's quadratic variation is
+ *   interpolated linearly. */
 #ifndef GIRDER_LANELOAD_H
 #define GIRDER_LANELOAD_H
 
@@ -65,8 +68,8 @@ typedef struct gdr_laneload {
  * elements (the top surface of the deck). Lanes: nlanes centres yc [m], width [m] > 0; range
  * (nlanes x 2, NULL: -width/2 .. width/2 for every lane) where each lane's line load runs across
  * its centre line (lo < hi, to the left positive) [m].
- * Errors (GDR_ERR_ARG) name an element that is not flat and horizontal or has no edges across
- * the span. [out] *out owned (gdr_laneload_destroy). */
+ * Errors (GDR_ERR_ARG) name an element that is not flat and horizontal, has no edges across
+ * the span or is an S3 or S8R. [out] *out owned (gdr_laneload_destroy). */
 int gdr_laneload_create(const gdr_model *model, int elset, int nlanes, const double *yc,
                         double width, const double *range, gdr_laneload **out);
 void gdr_laneload_destroy(gdr_laneload **ll);
@@ -78,8 +81,9 @@ void gdr_laneload_destroy(gdr_laneload **ll);
  * track > 0 (two wheels, track / 2 either side of it) from where a wheel first stands on them to
  * where the last one leaves them (at a skewed end a wheel is on the deck before and after the
  * centre line); its first sample is position 0, where vehicles enter. Samples: where the centre
- * line and, track > 0, the wheel lines cross element edges. Errors (GDR_ERR_ARG) name a
- * path whose centre line never lies on them and an element of no plan area. [out] *out owned
+ * line and, track > 0, the wheel lines cross element edges (and an S8R's midside lines).
+ * Errors (GDR_ERR_ARG) name a path whose centre line never lies on them, an element of no plan
+ * area and an S8R whose midside nodes lie off its edges' chords in plan. [out] *out owned
  * (gdr_laneload_destroy). */
 int gdr_laneload_create_paths(const gdr_model *model, int elset, int nlanes,
                               const gdr_lanepath *paths, double width, const double *range,

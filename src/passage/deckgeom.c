@@ -13,13 +13,15 @@
 #define GEOM_MAX_CELLS 4000000 /* cells of the grid: 32 MB of bucket starts at most [-] */
 #define NEWTON_ITER 30         /* Newton steps of the inverse map [-] */
 #define INSIDE_TOL 1e-9        /* |xi|, |eta| <= 1 + this is inside [-] */
+#define PLAN_STRAIGHT_TOL 1e-6 /* an S8R's midside node off its chord in plan, of the edge [-] */
 
 static const double XI[4] = {-1.0, 1.0, 1.0, -1.0}, ETA[4] = {-1.0, -1.0, 1.0, 1.0};
 
-/* the plan corners of element e; returns their number (3 for an S3, else 4) */
+/* the plan corners of element e; returns their number (3 for an S3, else 4; an S8R's midside
+ * nodes lie on its plan edges, psg_deckgeom_create) */
 static int corners(const gdr_model *m, int e, double c[4][2])
 {
-  int nv = gdr_elem_nnodes(m->elems[e].type);
+  int nv = gdr_elem_ncorners(m->elems[e].type);
   for (int k = 0; k < nv; k++) {
     const double *x = m->nodes[m->elems[e].node[k]].x;
     c[k][0] = x[0];
@@ -146,14 +148,24 @@ static int fill_buckets(psg_deckgeom *g)
   return 0;
 }
 
-int psg_linear_shells(const gdr_model *m)
+/* An S8R carries wheels and lanes with its serendipity shape functions, but the plan geometry
+ * (clipping, crossings, the bucket boxes) takes its edges straight between the corners: each
+ * midside node must lie on its chord in plan, within PLAN_STRAIGHT_TOL of the edge's length (the
+ * generated girder's do, curved or not). */
+static int straight_in_plan(const gdr_model *m, int e)
 {
-  for (int e = 0; e < m->nelems; e++) {
-    GDR_CHECK(m->elems[e].type != GDR_ELEM_S8R, GDR_ERR_ARG,
-              "element %d is an S8R: a passage's wheel contact, lanes and deck "
-              "geometry take the linear shells (S4R, S4, S3) only; mesh the bridge "
-              "with them for a passage",
-              m->elems[e].id);
+  const gdr_element *el = &m->elems[e];
+  for (int k = 0; el->type == GDR_ELEM_S8R && k < 4; k++) {
+    const double *a = m->nodes[el->node[k]].x, *b = m->nodes[el->node[(k + 1) % 4]].x;
+    const double *c = m->nodes[el->node[4 + k]].x;
+    double d[2] = {b[0] - a[0], b[1] - a[1]}, len = hypot(d[0], d[1]);
+    double off = fabs(d[0] * (c[1] - a[1]) - d[1] * (c[0] - a[0])) / (len > 0.0 ? len : 1.0);
+    GDR_CHECK(off <= PLAN_STRAIGHT_TOL * len, GDR_ERR_ARG,
+              "lane load: S8R element %d's midside node %d lies %.3g m off the straight edge "
+              "from node %d to node %d seen from above: a loaded S8R needs edges straight in "
+              "plan (its midside nodes on the chords; curved in elevation is fine)",
+              el->id, m->nodes[el->node[4 + k]].id, off, m->nodes[el->node[k]].id,
+              m->nodes[el->node[(k + 1) % 4]].id);
   }
   return 0;
 }
@@ -161,11 +173,13 @@ int psg_linear_shells(const gdr_model *m)
 int psg_deckgeom_create(const gdr_model *m, const int *elem, int ne, psg_deckgeom *g)
 {
   memset(g, 0, sizeof *g);
-  GDR_CALL(psg_linear_shells(m));
   g->m = m;
   g->elem = elem;
   g->ne = ne;
   GDR_CHECK(ne > 0, GDR_ERR_ARG, "lane load: no loaded elements");
+  for (int k = 0; k < ne; k++) {
+    GDR_CALL(straight_in_plan(m, elem[k]));
+  }
   double x1 = 0.0, y1 = 0.0;
   GDR_CALL(extent(g, &x1, &y1));
   g->cell = 2.0 * g->size;
@@ -192,7 +206,7 @@ void psg_deckgeom_free(psg_deckgeom *g)
 
 /* The area coordinates of plan point p in triangle c: 1 if inside (within INSIDE_TOL), with
  * N clamped to the triangle and N[3] = 0. */
-static int tri_map(const double c[4][2], const double p[2], double N[4])
+static int tri_map(const double c[4][2], const double p[2], double N[GDR_ELEM_MAXNODES])
 {
   double a = area2(c, 3);
   if (!(fabs(a) > 0.0)) {
@@ -215,23 +229,41 @@ static int tri_map(const double c[4][2], const double p[2], double N[4])
   return 1;
 }
 
-/* (xi, eta) of plan point p in element e by Newton's method (a triangle: its area
- * coordinates); 1 if inside, with N (N[3] = 0 for a triangle) */
-static int inverse_map(const gdr_model *m, int e, const double p[2], double N[4])
+/* element e's shape functions N at (xi, eta) and their derivatives dN (corners: bilinear; S8R:
+ * serendipity); returns the node count */
+static int shape_at(const gdr_model *m, int e, double xi, double eta,
+                    double N[GDR_ELEM_MAXNODES], double dN[GDR_ELEM_MAXNODES][2])
 {
-  double c[4][2], xi = 0.0, eta = 0.0;
+  if (m->elems[e].type == GDR_ELEM_S8R) {
+    gdr_serendipity8(xi, eta, N, dN);
+    return 8;
+  }
+  for (int k = 0; k < 4; k++) {
+    N[k] = 0.25 * (1 + xi * XI[k]) * (1 + eta * ETA[k]);
+    dN[k][0] = 0.25 * XI[k] * (1 + eta * ETA[k]);
+    dN[k][1] = 0.25 * ETA[k] * (1 + xi * XI[k]);
+  }
+  return 4;
+}
+
+/* (xi, eta) of plan point p in element e by Newton's method on its plan map (a triangle: its
+ * area coordinates); 1 if inside, with N (N[3] = 0 for a triangle) */
+static int inverse_map(const gdr_model *m, int e, const double p[2], double N[GDR_ELEM_MAXNODES])
+{
+  double c[4][2], xi = 0.0, eta = 0.0, dN[GDR_ELEM_MAXNODES][2];
   if (corners(m, e, c) == 3) {
     return tri_map(c, p, N);
   }
+  const int *node = m->elems[e].node;
   for (int it = 0; it < NEWTON_ITER; it++) {
     double r[2] = {-p[0], -p[1]}, J[2][2] = {{0, 0}, {0, 0}};
-    for (int k = 0; k < 4; k++) {
-      double n = 0.25 * (1 + xi * XI[k]) * (1 + eta * ETA[k]);
-      double dx = 0.25 * XI[k] * (1 + eta * ETA[k]), de = 0.25 * ETA[k] * (1 + xi * XI[k]);
+    int nn = shape_at(m, e, xi, eta, N, dN);
+    for (int k = 0; k < nn; k++) {
+      const double *x = m->nodes[node[k]].x;
       for (int d = 0; d < 2; d++) {
-        r[d] += n * c[k][d];
-        J[d][0] += dx * c[k][d];
-        J[d][1] += de * c[k][d];
+        r[d] += N[k] * x[d];
+        J[d][0] += dN[k][0] * x[d];
+        J[d][1] += dN[k][1] * x[d];
       }
     }
     double det = J[0][0] * J[1][1] - J[0][1] * J[1][0];
@@ -251,13 +283,12 @@ static int inverse_map(const gdr_model *m, int e, const double p[2], double N[4]
   }
   xi = fmax(-1.0, fmin(1.0, xi));
   eta = fmax(-1.0, fmin(1.0, eta));
-  for (int k = 0; k < 4; k++) {
-    N[k] = 0.25 * (1 + xi * XI[k]) * (1 + eta * ETA[k]);
-  }
+  shape_at(m, e, xi, eta, N, dN);
   return 1;
 }
 
-int psg_deck_at(const psg_deckgeom *g, const double p[2], double N[4], double *z, int *ntop)
+int psg_deck_at(const psg_deckgeom *g, const double p[2], double N[GDR_ELEM_MAXNODES], double *z,
+                int *ntop)
 {
   int r[4], best = -1;
   double zbest = -HUGE_VAL;
@@ -269,7 +300,7 @@ int psg_deck_at(const psg_deckgeom *g, const double p[2], double N[4], double *z
   size_t c = (size_t)r[2] * g->gx + r[0];
   for (int q = g->cstart[c]; q < g->cstart[c + 1]; q++) {
     int e = g->elem[g->citem[q]];
-    double b[4], n[4];
+    double b[4], n[GDR_ELEM_MAXNODES];
     elem_box(g, e, b);
     if (p[0] < b[0] || p[0] > b[1] || p[1] < b[2] || p[1] > b[3] || !inverse_map(g->m, e, p, n)) {
       continue;
@@ -328,14 +359,38 @@ int psg_deck_clip(const psg_deckgeom *g, int e, const double a[2], const double 
   return hi - lo > 1e-12 ? 0 : -1;
 }
 
-/* the crossings of segment a + t d with the edges of element e, appended to t[] */
+/* The lines of element e that a lane's samples lie on: its edges (v[k] to w[k]) and, for an
+ * S8R, the two lines through opposite midside nodes (its xi = 0 and eta = 0 lines), so that a
+ * sample falls on the midside nodes of the edges along the lane too; returns their number. */
+static int sample_lines(const gdr_model *m, int e, double v[6][2], double w[6][2])
+{
+  double c[4][2];
+  int nv = corners(m, e, c);
+  for (int k = 0; k < nv; k++) {
+    memcpy(v[k], c[k], sizeof c[k]);
+    memcpy(w[k], c[(k + 1) % nv], sizeof c[k]);
+  }
+  if (m->elems[e].type != GDR_ELEM_S8R) {
+    return nv;
+  }
+  for (int k = 0; k < 2; k++) {
+    const double *p = m->nodes[m->elems[e].node[4 + k]].x, *q = m->nodes[m->elems[e].node[6 + k]].x;
+    v[4 + k][0] = p[0];
+    v[4 + k][1] = p[1];
+    w[4 + k][0] = q[0];
+    w[4 + k][1] = q[1];
+  }
+  return 6;
+}
+
+/* the crossings of segment a + t d with the sample lines of element e, appended to t[] */
 static void elem_crossings(const psg_deckgeom *g, int e, const double a[2], const double d[2],
                            double *t, int *n, int cap)
 {
-  double c[4][2], dl = hypot(d[0], d[1]);
-  int nv = corners(g->m, e, c);
-  for (int k = 0; k < nv; k++) {
-    const double *v = c[k], *w = c[(k + 1) % nv];
+  double lv[6][2], lw[6][2], dl = hypot(d[0], d[1]);
+  int nl = sample_lines(g->m, e, lv, lw);
+  for (int k = 0; k < nl; k++) {
+    const double *v = lv[k], *w = lw[k];
     double ed[2] = {w[0] - v[0], w[1] - v[1]}, va[2] = {v[0] - a[0], v[1] - a[1]};
     double den = cross2(d, ed), len = hypot(ed[0], ed[1]);
     double tk[2];
@@ -379,7 +434,7 @@ void psg_deck_crossings(const psg_deckgeom *g, const double a[2], const double b
   }
 }
 
-int psg_deck_shape(const psg_deckgeom *g, int e, const double p[2], double N[4])
+int psg_deck_shape(const psg_deckgeom *g, int e, const double p[2], double N[GDR_ELEM_MAXNODES])
 {
   return inverse_map(g->m, e, p, N);
 }

@@ -79,7 +79,6 @@ static int cmp_edge(const void *a, const void *b)
 
 static int select_loaded(const gdr_model *m, int elset, gdr_laneload *l)
 {
-  GDR_CALL(psg_linear_shells(m));
   l->loaded = malloc(sizeof(int) * ((size_t)m->nelems + 1));
   GDR_CHECK(l->loaded, GDR_ERR_NOMEM, "lane load: out of memory");
   if (elset >= 0) {
@@ -121,6 +120,10 @@ static int make_stations(const gdr_model *m, gdr_laneload *l, double *tol)
     GDR_CHECK(el->type != GDR_ELEM_S3, GDR_ERR_ARG,
               "lane load: loaded element %d is a triangle: it has no edges across the span at "
               "stations (the lanes are paths over the deck)",
+              el->id);
+    GDR_CHECK(el->type != GDR_ELEM_S8R, GDR_ERR_ARG,
+              "lane load: loaded element %d is an S8R: its load varies quadratically between "
+              "stations (the lanes are paths over the deck, sampled at its midside lines too)",
               el->id);
     double n[3], c[3];
     psg_elem_normal(m, l->loaded[k], n, c);

@@ -2,7 +2,7 @@
  * laneload.h): the samples where a lane's centre line crosses element edges, and at each the
  * consistent nodal loads of a line load across the lane, integrated over the part of it inside
  * each element under it (3-point Gauss: exact for the quadratic the bilinear functions give on
- * a line through a parallelogram; Zienkiewicz & Taylor, The Finite Element Method, vol. 1,
+ * a line through a parallelogram, and for the cubic an S8R's serendipity functions give there; Zienkiewicz & Taylor, The Finite Element Method, vol. 1,
  * ch. 6). */
 #include <math.h>
 #include <stdlib.h>
@@ -145,7 +145,7 @@ static int candidates(const psg_deckgeom *g, const lane_geo *lg, double track, d
 static int on_deck(const psg_deckgeom *g, const lane_geo *lg, double s, double tol)
 {
   for (int k = 0; k < 3; k++) {
-    double P[3], t[2], N[4], z, sk = s + (k == 0 ? 0.0 : k == 1 ? 0.5 : -0.5) * tol;
+    double P[3], t[2], N[GDR_ELEM_MAXNODES], z, sk = s + (k == 0 ? 0.0 : k == 1 ? 0.5 : -0.5) * tol;
     int ntop;
     if (sk < 0.0 || sk > lg->len) {
       continue;
@@ -163,7 +163,7 @@ static int on_deck(const psg_deckgeom *g, const lane_geo *lg, double s, double t
 static int wheels_on_deck(const psg_deckgeom *g, const lane_geo *lg, double s, double d,
                           double tol)
 {
-  double P[3], t[2], N[4], z;
+  double P[3], t[2], N[GDR_ELEM_MAXNODES], z;
   int ntop;
   path_point(lg, s, tol, P, t);
   for (int k = -1; k <= 1; k++) {
@@ -301,7 +301,7 @@ static int entries_room(gdr_laneload *l, entries *en, int more)
 
 /* add w N_k downwards to the nodes of element e in the field whose entries start at first */
 static void add_nodes(const gdr_model *m, gdr_laneload *l, entries *en, int first, int e,
-                      const double N[4], double w, double *total)
+                      const double N[GDR_ELEM_MAXNODES], double w, double *total)
 {
   for (int k = 0; k < gdr_elem_nnodes(m->elems[e].type); k++) {
     int d = 6 * m->elems[e].node[k] + 2, p;
@@ -331,7 +331,7 @@ static int field_load(const psg_deckgeom *g, const double P[2], const double nrm
   *total = 0.0;
   for (int q = 0; q < nn; q++) {
     int e = g->elem[list[q]], ntop;
-    double t0, t1, N[4], z, ze = 0.0;
+    double t0, t1, N[GDR_ELEM_MAXNODES], z, ze = 0.0;
     if (psg_deck_clip(g, e, A, B, &t0, &t1) < 0) {
       continue;
     }
@@ -345,7 +345,7 @@ static int field_load(const psg_deckgeom *g, const double P[2], const double nrm
     if (ze < z - g->ztol) {
       continue; /* under the deck's top */
     }
-    GDR_CALL(entries_room(l, en, 4));
+    GDR_CALL(entries_room(l, en, GDR_ELEM_MAXNODES));
     for (int gp = 0; gp < 3; gp++) {
       double t = t0 + 0.5 * (t1 - t0) * (1.0 + gx[gp]);
       double Q[2] = {A[0] + t * (B[0] - A[0]), A[1] + t * (B[1] - A[1])};
@@ -411,7 +411,7 @@ static int lane_fields(const psg_deckgeom *g, const lane_geo *lg, int ln, double
   GDR_CALL_GOTO(rc, done, fields_room(l, f0 + n));
   for (int k = 0; k < n; k++) {
     int f = f0 + k, ntop;
-    double P[3], t[2], N[4], z;
+    double P[3], t[2], N[GDR_ELEM_MAXNODES], z;
     path_point(lg, s[k], tol, P, t);
     double nrm[2] = {-t[1], t[0]}; /* to the left of the travel */
     l->pos[f] = s[k] - s[0];

@@ -454,7 +454,7 @@ static int path_stencils(const gdr_model *m, const gdr_laneload *ll, double trac
   for (int f = 0; f < ll->nfield; f++) {
     st[f].nw = nw;
     for (int q = 0; q < nw; q++) {
-      double d = nw == 2 ? (q ? 0.5 : -0.5) * track : 0.0, z, N[4];
+      double d = nw == 2 ? (q ? 0.5 : -0.5) * track : 0.0, z, N[GDR_ELEM_MAXNODES];
       double p[2] = {ll->pt[3 * f] + d * ll->nrm[2 * f], ll->pt[3 * f + 1] + d * ll->nrm[2 * f + 1]};
       int ntop, e = psg_deck_at(&g, p, N, &z, &ntop);
       st[f].nt[q] = e >= 0 ? gdr_elem_nnodes(m->elems[e].type) : 0;
@@ -507,8 +507,9 @@ static int shell_wheels(const gdr_model *m, const gdr_laneload *ll, double track
 static int wheel_loads(const shell_basis *sb, gdr_laneload *ll)
 {
   int nf = ll->nfield, nz = 0;
-  int *dof = malloc(sizeof(int) * (8 * (size_t)nf + 1));
-  double *val = malloc(sizeof(double) * (8 * (size_t)nf + 1));
+  const size_t room = 2 * GDR_ELEM_MAXNODES * (size_t)nf + 1; /* two wheels' nodes a field */
+  int *dof = malloc(sizeof(int) * room);
+  double *val = malloc(sizeof(double) * room);
   if (!dof || !val) {
     free(dof);
     free(val);

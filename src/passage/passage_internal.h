@@ -505,14 +505,16 @@ struct gdr_passage_step {
   int nthreads;           /* threads the step's files are written on (the solver's workers) */
 };
 
-/* Centroid of element e: the mean of its four nodes [m]. */
+/* Centre of element e: the mean of its corners (an S8R: its map at xi = eta = 0, -1/4 of each
+ * corner and 1/2 of each midside node) [m]. */
 static inline void psg_elem_centroid(const gdr_model *m, int e, double c[3])
 {
   c[0] = c[1] = c[2] = 0.0;
   const int nn = gdr_elem_nnodes(m->elems[e].type);
   for (int a = 0; a < nn; a++) {
+    double w = nn == 8 ? (a < 4 ? -0.25 : 0.5) : nn == 4 ? 0.25 : 1.0 / 3.0;
     for (int k = 0; k < 3; k++) {
-      c[k] += (nn == 4 ? 0.25 : 1.0 / 3.0) * m->nodes[m->elems[e].node[a]].x[k];
+      c[k] += w * m->nodes[m->elems[e].node[a]].x[k];
     }
   }
 }

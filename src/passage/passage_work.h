@@ -28,13 +28,15 @@ typedef struct capture {
 typedef struct wheel_stencil {
   int nw;            /* wheels of an axle [-] */
   int nt[2];         /* terms of each wheel (0: the wheel stands off the deck) [-] */
-  int node[2][4];    /* nodes [-] */
-  double N[2][4];    /* their shape functions at the wheel [-] */
+  int node[2][GDR_ELEM_MAXNODES]; /* nodes [-] */
+  double N[2][GDR_ELEM_MAXNODES]; /* their shape functions at the wheel [-] */
 } wheel_stencil;
 
 /* The shell modes' downward vertical displacement under an axle along each lane: at the samples
  * (wheel_stencil), linear between them -- the bilinear shape functions of the loaded element,
- * exact for rectangles with edges along x and y on a straight lane along x. */
+ * exact for rectangles with edges along x and y on a straight lane along x. An S8R's serendipity
+ * functions are quadratic between its samples (at its edges and at the lines through its
+ * opposite midside nodes): linear between them is then second-order accurate in the spacing. */
 typedef struct shell_basis {
   int N;
   const gdr_laneload *ll; /* the samples [m] */

@@ -28,12 +28,14 @@
 #include "../testutil.h"
 
 #define SLOW_DECK "input/verification/passage-slow.inp"
+#define SLOW_S8R_DECK "input/verification/passage-slow-s8r.inp"
 #define STATIC_DECK "input/verification/passage-static.inp"
 #define MODES_DECK "input/verification/passage-modes.inp"
 #define COUPLING_DECK "input/verification/passage-coupling.inp"
 #define BEAM_BOX_DECK "input/verification/passage-beam-box.inp"
 #define TWOSPAN_DECK "input/verification/passage-twospan.inp"
 #define TWOSPAN_S3_DECK "input/verification/passage-twospan-s3.inp"
+#define TWOSPAN_S8R_DECK "input/verification/passage-twospan-s8r.inp"
 
 static gdr_input *read_deck(const char *path)
 {
@@ -89,10 +91,30 @@ static int nearest_element(const gdr_model *m, double x, double y, double z)
 }
 
 /* static shell solution of force F as a lane load (centre yc, width 3 m) at x */
+/* a straight lane along x at y = yc (width 3 m) as a path over the whole model, for decks whose
+ * lanes are paths (S3, S8R) */
+static gdr_laneload *path_lane(const gdr_model *m, double yc)
+{
+  double x0 = HUGE_VAL, x1 = -HUGE_VAL;
+  for (int i = 0; i < m->nnodes; i++) {
+    x0 = fmin(x0, m->nodes[i].x[0]);
+    x1 = fmax(x1, m->nodes[i].x[0]);
+  }
+  double xyz[6] = {x0, yc, 0.0, x1, yc, 0.0};
+  gdr_lanepath p = {2, xyz};
+  gdr_laneload *ll = NULL;
+  ck_assert_int_eq(gdr_laneload_create_paths(m, -1, 1, &p, 3.0, NULL, 0.0, &ll), 0);
+  return ll;
+}
+
 static gdr_static_result *static_lane(const gdr_model *m, int step, double x, double yc, double F)
 {
   gdr_laneload *ll = NULL;
-  ck_assert_int_eq(gdr_laneload_create(m, -1, 1, &yc, 3.0, NULL, &ll), 0);
+  if (m->elems[0].type == GDR_ELEM_S8R) {
+    ll = path_lane(m, yc);
+  } else {
+    ck_assert_int_eq(gdr_laneload_create(m, -1, 1, &yc, 3.0, NULL, &ll), 0);
+  }
   double *f = calloc(6 * (size_t)m->nnodes, sizeof(double));
   gdr_laneload_add(ll, 0, x, F, f);
   gdr_step st = m->steps[step];
@@ -158,6 +180,51 @@ START_TEST(test_laneload)
   ck_assert_int_eq(gdr_laneload_create(m, -1, 1, &edge, 3.0, NULL, &l2), 0);
   ck_assert_double_eq_tol(l2->total[10], 0.5 / 3.0 + 0.5, 1e-12);
   gdr_laneload_destroy(&l2);
+  free(f);
+  gdr_laneload_destroy(&ll);
+  gdr_input_destroy(&in);
+}
+END_TEST
+
+/* The S8R girder (passage-slow-s8r.inp): its straight lanes are refused as stations (its load
+ * varies quadratically between them) and taken as paths, sampled at the element edges and at the
+ * lines through opposite midside nodes (20 elements of 2 m: 41 samples 1 m apart); a lane load
+ * at a sample or between two puts its whole force on the deck, with its resultant at the load's
+ * x and at the lane's centre y (the serendipity functions reproduce linear fields). */
+START_TEST(test_laneload_s8r)
+{
+  gdr_input *in = read_deck(SLOW_S8R_DECK);
+  const gdr_model *m = in->model;
+  ck_assert_int_eq(m->elems[0].type, GDR_ELEM_S8R);
+  double yc = -1.5;
+  gdr_laneload *ll = NULL;
+  ck_assert_int_eq(gdr_laneload_create(m, -1, 1, &yc, 3.0, NULL, &ll), GDR_ERR_ARG);
+  ck_assert_ptr_nonnull(strstr(gdr_error_first(), "is an S8R"));
+  gdr_error_clear();
+  ll = path_lane(m, yc);
+  ck_assert_int_eq(ll->nfield, 41);
+  double *f = calloc(6 * (size_t)m->nnodes, sizeof(double));
+  const double xs[3] = {20.0, 13.37, 7.0};
+  for (int k = 0; k < 3; k++) {
+    memset(f, 0, sizeof(double) * 6 * (size_t)m->nnodes);
+    gdr_laneload_add(ll, 0, xs[k], 2.5e3, f);
+    double fz = 0.0, my = 0.0, mx = 0.0;
+    int mid = 0;
+    for (int i = 0; i < m->nnodes; i++) {
+      ck_assert(f[6 * i] == 0.0 && f[6 * i + 1] == 0.0);
+      fz += f[6 * i + 2];
+      mx += f[6 * i + 2] * m->nodes[i].x[1];
+      my += f[6 * i + 2] * m->nodes[i].x[0];
+      mid += f[6 * i + 2] != 0.0 && fmod(m->nodes[i].x[0], 2.0) != 0.0; /* a midside node */
+    }
+    printf("S8R lane load at x = %5.2f m: total %.12g N, resultant at x %.12g m, y %.12g m; "
+           "%d loaded midside nodes off the corner stations\n",
+           xs[k], -fz, my / fz, mx / fz, mid);
+    ck_assert_double_eq_tol(fz, -2.5e3, 1e-9);
+    ck_assert_double_eq_tol(my / fz, xs[k], 1e-9);
+    ck_assert_double_eq_tol(mx / fz, yc, 1e-9);
+    ck_assert_int_gt(mid, 0); /* the longitudinal edges' midside nodes carry load */
+  }
   free(f);
   gdr_laneload_destroy(&ll);
   gdr_input_destroy(&in);
@@ -353,6 +420,74 @@ START_TEST(test_slow_crossing)
     }
     gdr_static_result_destroy(&r);
   }
+  gdr_input_destroy(&in);
+}
+END_TEST
+
+/* the row of monitors.csv c whose front axle is at x */
+static int row_at(const tu_csv *c, double x)
+{
+  for (int i = 0; i < c->nrows; i++) {
+    if (fabs(tu_csv_get(c, i, "x_front_m") - x) < 1e-6) {
+      return i;
+    }
+  }
+  ck_abort_msg("no row at x = %g m", x);
+  return -1;
+}
+
+/* The slow crossing of the S8R girder equals the static S8R shell solution of the same lane load
+ * at the same place (1 %, as the S4R girder's does); its midspan deflection (the MIDSPAN set's
+ * mean, a global quantity) lies within 3 % of the S4R girder's, the two meshes' discretisation
+ * difference (against NX=80, NAROUND=48 S4R: S4R -2.8 %, S8R -0.9 % with the load at midspan). */
+START_TEST(test_slow_s8r)
+{
+  run_slow();
+  char *log = NULL;
+  const char *out = run_deck("passage-slow-s8r", SLOW_S8R_DECK, &log);
+  free(log);
+  char path[1200];
+  snprintf(path, sizeof path, "%s/step-2/monitors.csv", out);
+  tu_csv c;
+  ck_assert_int_gt(tu_csv_read(path, &c), 0);
+  gdr_input *in = read_deck(SLOW_S8R_DECK);
+  const gdr_model *m = in->model;
+  const double xs[3] = {20.0, 10.0, 31.5};
+  static const struct {
+    const char *name;
+    double x, y, z;
+    int surf;
+  } mon[4] = {{"BF_MID", 19.0, -1.5, -2.275, 2},
+              {"SLAB_MID", 19.0, -1.5, 0.0, 0},
+              {"SLAB_MID_B", 19.0, -1.5, 0.0, 2},
+              {"WEB_MID", 19.0, 0.0, -1.1, 0}};
+  for (int ix = 0; ix < 3; ix++) {
+    gdr_static_result *r = static_lane(m, 1, xs[ix], -1.5, 100e3);
+    int row = row_at(&c, xs[ix]);
+    double worst = 0.0;
+    for (int q = 0; q < 4; q++) {
+      int e = nearest_element(m, mon[q].x, mon[q].y, mon[q].z);
+      char col[64];
+      snprintf(col, sizeof col, "%s_sxx_pa", mon[q].name);
+      double sp = tu_csv_get(&c, row, col), ss = r->stress[((size_t)e * 3 + (size_t)mon[q].surf) * 6];
+      printf("S8R slow crossing, load at x = %4.1f m: %-10s sxx %.6g vs static %.6g (%+.3f %%)\n",
+             xs[ix], mon[q].name, sp, ss, 100 * (sp / ss - 1));
+      worst = fmax(worst, tu_rel(sp, ss));
+    }
+    int nw = nearest_node(m, 20.0, -1.5, -2.275), nl = nearest_node(m, 20.0, -1.333, 0.0);
+    double wp = tu_csv_get(&c, row, "W_MID_uz_m"), ws = r->u[6 * (size_t)nw + 2];
+    double lp = tu_csv_get(&c, row, "W_LANE_uz_m"), ls = r->u[6 * (size_t)nl + 2];
+    double g8 = tu_csv_get(&c, row, "w_mid_m"), g4 = tu_csv_get(&slow_csv[0], row_at(&slow_csv[0], xs[ix]), "w_mid_m");
+    printf("S8R slow crossing, load at x = %4.1f m: uz bottom %+.3f %%, uz lane %+.3f %% off static; "
+           "midspan deflection %.6g m, S4R girder %.6g m (%+.3f %%)\n",
+           xs[ix], 100 * (wp / ws - 1), 100 * (lp / ls - 1), g8, g4, 100 * (g8 / g4 - 1));
+    worst = fmax(worst, fmax(tu_rel(wp, ws), tu_rel(lp, ls)));
+    ck_assert_msg(worst < 0.01, "S8R slow crossing at x = %g m off the static solution by %.3f %%",
+                  xs[ix], 100 * worst);
+    ck_assert_msg(tu_rel(g8, g4) < 0.03, "S8R midspan deflection %.6g m, S4R %.6g m", g8, g4);
+    gdr_static_result_destroy(&r);
+  }
+  tu_csv_free(&c);
   gdr_input_destroy(&in);
 }
 END_TEST
@@ -997,6 +1132,14 @@ static void slab_point_load(const gdr_model *m, double x, double y, double F, do
     if (!top || !quad_local(m, e, x, y, &xi, &eta)) {
       continue;
     }
+    if (m->elems[e].type == GDR_ELEM_S8R) { /* straight edges, midside nodes at their middle */
+      double N[8], dN[8][2];
+      gdr_serendipity8(xi, eta, N, dN);
+      for (int k = 0; k < 8; k++) {
+        f[6 * (size_t)m->elems[e].node[k] + 2] -= F * N[k];
+      }
+      return;
+    }
     for (int k = 0; k < 4; k++) {
       f[6 * (size_t)m->elems[e].node[k] + 2] -= F * 0.25 * (1 + xi * XI[k]) * (1 + eta * ETA[k]);
     }
@@ -1123,19 +1266,37 @@ START_TEST(test_twospan_slow)
 }
 END_TEST
 
-/* The same deck meshed with S3 (passage-twospan-s3.inp): the wheel stencils, lane paths and
- * stress operators of triangles give the triangulated shell's static solution too. */
-START_TEST(test_twospan_s3_slow)
+/* The two-span deck remeshed (name, deck: its run; type: its elements) crawled by the HGV gives
+ * that shell's static solution too (the monitors as the S4R deck's, at the points of the S3
+ * deck's elements). */
+static void twospan_remeshed(const char *name, const char *deck, int type, const char *what)
 {
   char *log = NULL;
-  const char *out = run_deck("passage-twospan-s3", TWOSPAN_S3_DECK, &log);
+  const char *out = run_deck(name, deck, &log);
   ck_assert_ptr_nonnull(strstr(log, "midspan deflection, span 2 of 2 (node sets MIDSPAN_1 ...)"));
   free(log);
   static const slow_mon mon[5] = {
       {"W_1_uz_m", 10.0, -2.0, 0.0, 1, 0, 0},       {"W_2_uz_m", 30.0, -2.0, 0.0, 1, 0, 0},
       {"W_1N_uz_m", 10.0, 2.0, 0.0, 1, 0, 0},       {"S_1_sxx_pa", 10.33, -2.33, 0.0, 0, 2, 0},
       {"S_PIER_sxx_pa", 20.33, -2.33, 0.0, 0, 0, 0}};
-  twospan_slow(TWOSPAN_S3_DECK, out, mon, GDR_ELEM_S3, "two spans S3, slow (SHELL)");
+  twospan_slow(deck, out, mon, type, what);
+}
+
+/* The same deck meshed with S3 (passage-twospan-s3.inp): the wheel stencils, lane paths and
+ * stress operators of triangles give the triangulated shell's static solution too. */
+START_TEST(test_twospan_s3_slow)
+{
+  twospan_remeshed("passage-twospan-s3", TWOSPAN_S3_DECK, GDR_ELEM_S3, "two spans S3, slow (SHELL)");
+}
+END_TEST
+
+/* The same deck meshed with S8R (passage-twospan-s8r.inp, tools/quadratic.py): the serendipity
+ * functions at the wheels, the lane paths' samples at the midside lines and the 48-column stress
+ * operators give the S8R shell's static solution too. */
+START_TEST(test_twospan_s8r_slow)
+{
+  twospan_remeshed("passage-twospan-s8r", TWOSPAN_S8R_DECK, GDR_ELEM_S8R,
+                   "two spans S8R, slow (SHELL)");
 }
 END_TEST
 
@@ -2095,8 +2256,10 @@ int main(void)
   TCase *tc = tcase_create("passage");
   tcase_set_timeout(tc, 300); /* under the sanitizers beside the study suites */
   tcase_add_test(tc, test_laneload);
+  tcase_add_test(tc, test_laneload_s8r);
   tcase_add_test(tc, test_stress_operator);
   tcase_add_test(tc, test_slow_crossing);
+  tcase_add_test(tc, test_slow_s8r);
   tcase_add_test(tc, test_monitor_points);
   tcase_add_test(tc, test_monitor_by_id);
   tcase_add_test(tc, test_extremes_exclude);
@@ -2107,6 +2270,7 @@ int main(void)
   tcase_add_test(tc, test_coupling);
   tcase_add_test(tc, test_twospan_slow);
   tcase_add_test(tc, test_twospan_s3_slow);
+  tcase_add_test(tc, test_twospan_s8r_slow);
   tcase_add_test(tc, test_twospan_directions);
   tcase_add_test(tc, test_twospan_spans);
   tcase_add_test(tc, test_threespan_slow);

@@ -111,6 +111,12 @@ int gdr_shell_strain_at_centre(int type, const double X[4][3], const double *ue,
 int gdr_shell_stress(int type, const double X[][3], const gdr_shell_props *p,
                      const double *ue, double stress[3][6], double section[8]);
 
+/* The operator of gdr_shell_stress: op[d] = the stresses for the unit displacement of element
+ * DOF d, d < 6 gdr_elem_nnodes(type) (the same values, bit for bit; an S8R's geometry is
+ * evaluated once for all 48). */
+int gdr_shell_stress_operator(int type, const double X[][3], const gdr_shell_props *p,
+                              double op[GDR_SHELL_MAXDOF][3][6]);
+
 /* von Mises equivalent of a symmetric tensor (XX YY ZZ XY YZ XZ). */
 double gdr_mises(const double s[6]);
 

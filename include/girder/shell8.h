@@ -92,4 +92,10 @@ int gdr_shell8_strain(const double X[8][3], const gdr_shell_props *p, const doub
 int gdr_shell8_stress(const double X[8][3], const gdr_shell_props *p, const double *ue,
                       double stress[3][6], double section[8]);
 
+/* The stress recovery's operator: op[d] = the stresses of gdr_shell8_stress for the unit
+ * displacement of element DOF d (the same values, bit for bit), the element's geometry and
+ * strain rows evaluated once instead of once per DOF. */
+int gdr_shell8_stress_operator(const double X[8][3], const gdr_shell_props *p,
+                               double op[GDR_SHELL8_NDOF][3][6]);
+
 #endif

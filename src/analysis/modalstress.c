@@ -51,23 +51,21 @@ static int build_block(const gdr_model *model, gdr_modalstress *ms, int k, int e
 {
   const gdr_element *el = &model->elems[e];
   const int NC = ms->ncol;
-  double X[GDR_ELEM_MAXNODES][3], ue[GDR_SHELL_MAXDOF], st[3][6], sec[8];
+  double X[GDR_ELEM_MAXNODES][3], op[GDR_SHELL_MAXDOF][3][6];
   gdr_shell_props p;
   gdr_assembly_elem_coords(model, e, X);
   gdr_assembly_elem_props(model, e, &p);
+  memset(op, 0, sizeof op);
+  int rc = gdr_shell_stress_operator(el->type, (const double(*)[3])X, &p, op);
+  if (rc < 0) {
+    char where[600];
+    return gdr_error_push(rc, __func__, __FILE__, __LINE__, "stress operator of element %d (%s)",
+                          el->id, gdr_model_elem_where(model, e, where, sizeof where));
+  }
   double Bf[GDR_MS_ROWS * GDR_SHELL_MAXDOF]; /* all 18 rows, column-major */
-  memset(ue, 0, sizeof ue);
   for (int d = 0; d < NC; d++) {
-    ue[d] = 1.0;
-    int rc = gdr_shell_stress(el->type, X, &p, ue, st, sec);
-    ue[d] = 0.0;
-    if (rc < 0) {
-      char where[600];
-      return gdr_error_push(rc, __func__, __FILE__, __LINE__, "stress operator of element %d (%s)",
-                            el->id, gdr_model_elem_where(model, e, where, sizeof where));
-    }
     for (int s = 0; s < 3; s++) {
-      memcpy(Bf + (size_t)d * GDR_MS_ROWS + 6 * s, st[s], 6 * sizeof(double));
+      memcpy(Bf + (size_t)d * GDR_MS_ROWS + 6 * s, op[d][s], 6 * sizeof(double));
     }
     /* the columns past an element's nodes (an S3's fourth, a 4-node element's fifth to eighth
      * in a model with S8R) are zero: they gather its first node's DOFs */

@@ -616,3 +616,20 @@ int gdr_shell_stress(int type, const double X[][3], const gdr_shell_props *p,
   el_shell_stress(g.e, p, s.eps, s.kappa, s.gamma, stress, section);
   return 0;
 }
+
+int gdr_shell_stress_operator(int type, const double X[][3], const gdr_shell_props *p,
+                              double op[GDR_SHELL_MAXDOF][3][6])
+{
+  if (type == GDR_ELEM_S8R) {
+    return gdr_shell8_stress_operator(X, p, op);
+  }
+  double ue[GDR_SHELL_MAXDOF], section[8];
+  memset(ue, 0, sizeof ue);
+  for (int d = 0; d < 6 * gdr_elem_nnodes(type); d++) {
+    ue[d] = 1.0;
+    int rc = gdr_shell_stress(type, X, p, ue, op[d], section);
+    ue[d] = 0.0;
+    GDR_CALL(rc);
+  }
+  return 0;
+}

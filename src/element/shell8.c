@@ -355,27 +355,60 @@ static void rows_times(const double B[NR][N8], const double *ue, double v[NR])
   }
 }
 
-/* Transverse shear at the centre in the centre frame ec: the mean of the shear vectors
- * gamma1 e1 + gamma2 e2 of the four 2x2 points (where the reduced rule samples it; the
- * compatible field between them oscillates for thin shells). */
-static int centre_shear(const s8_geom *g, const double ec[3][3], const double *ue,
-                        double gam[2])
+/* What the centre recovery needs of an element, evaluated once: the mid-surface geometry and
+ * rigid links, the strain rows and frame at the centre, and the strain rows and frames of the
+ * four 2x2 points, where the transverse shear is sampled. */
+typedef struct s8_centre {
+  s8_geom g;
+  double links[8][3];
+  double B0[NR][N8], e0[3][3];
+  double Bg[4][NR][N8], eg[4][3][3];
+} s8_centre;
+
+static int centre_eval(const double X[8][3], const gdr_shell_props *p, s8_centre *c)
 {
-  double s[3] = {0.0, 0.0, 0.0}, B[NR][N8], v[NR];
+  GDR_CALL(el_check_shell_props(p));
+  GDR_CALL(mid_surface(X, p, &c->g, c->links));
+  s8_point pt;
+  GDR_CALL(point_eval(&c->g, 0.0, 0.0, &pt));
+  B_rows(&c->g, &pt, c->B0);
+  memcpy(c->e0, pt.e, sizeof pt.e);
   for (int a = 0; a < 2; a++) {
     for (int b = 0; b < 2; b++) {
-      s8_point pt;
-      GDR_CALL(point_eval(g, g2x[a], g2x[b], &pt));
-      B_rows(g, &pt, B);
-      rows_times((const double(*)[N8])B, ue, v);
-      for (int k = 0; k < 3; k++) {
-        s[k] += 0.25 * (v[6] * pt.e[0][k] + v[7] * pt.e[1][k]);
-      }
+      GDR_CALL(point_eval(&c->g, g2x[a], g2x[b], &pt));
+      B_rows(&c->g, &pt, c->Bg[2 * a + b]);
+      memcpy(c->eg[2 * a + b], pt.e, sizeof pt.e);
     }
   }
-  gam[0] = s[0] * ec[0][0] + s[1] * ec[0][1] + s[2] * ec[0][2];
-  gam[1] = s[0] * ec[1][0] + s[1] * ec[1][1] + s[2] * ec[1][2];
   return 0;
+}
+
+/* Mid-surface strains at the centre in its frame, of the nodal displacements ue carried to the
+ * mid-surface by the rigid links. The transverse shear is the mean of the shear vectors
+ * gamma1 e1 + gamma2 e2 of the four 2x2 points (where the reduced rule samples it; the
+ * compatible field between them oscillates for thin shells), in the centre frame. */
+static void centre_strain_of(const s8_centre *c, const gdr_shell_props *p, const double *ue,
+                             gdr_shell_strain *s)
+{
+  double um[N8], v[NR], sh[3] = {0.0, 0.0, 0.0};
+  memcpy(um, ue, sizeof um);
+  if (p->offset != 0.0) {
+    el_rigid_link_vector(8, (const double(*)[3])c->links, um);
+  }
+  rows_times((const double(*)[N8])c->B0, um, v);
+  for (int r = 0; r < 3; r++) {
+    s->eps[r] = v[r];
+    s->kappa[r] = v[3 + r];
+  }
+  for (int q = 0; q < 4; q++) {
+    rows_times((const double(*)[N8])c->Bg[q], um, v);
+    for (int k = 0; k < 3; k++) {
+      sh[k] += 0.25 * (v[6] * c->eg[q][0][k] + v[7] * c->eg[q][1][k]);
+    }
+  }
+  const double(*ec)[3] = (const double(*)[3])c->e0;
+  s->gamma[0] = sh[0] * ec[0][0] + sh[1] * ec[0][1] + sh[2] * ec[0][2];
+  s->gamma[1] = sh[0] * ec[1][0] + sh[1] * ec[1][1] + sh[2] * ec[1][2];
 }
 
 /* Mid-surface strains at the centre of the mid-surface element and its centre frame; ue at
@@ -383,24 +416,10 @@ static int centre_shear(const s8_geom *g, const double ec[3][3], const double *u
 static int centre_strain(const double X[8][3], const gdr_shell_props *p, const double *ue,
                          gdr_shell_strain *s, double e[3][3])
 {
-  GDR_CALL(el_check_shell_props(p));
-  s8_geom g;
-  s8_point pt;
-  double links[8][3], um[N8], B[NR][N8], v[NR];
-  GDR_CALL(mid_surface(X, p, &g, links));
-  memcpy(um, ue, sizeof um);
-  if (p->offset != 0.0) {
-    el_rigid_link_vector(8, (const double(*)[3])links, um);
-  }
-  GDR_CALL(point_eval(&g, 0.0, 0.0, &pt));
-  B_rows(&g, &pt, B);
-  rows_times((const double(*)[N8])B, um, v);
-  for (int r = 0; r < 3; r++) {
-    s->eps[r] = v[r];
-    s->kappa[r] = v[3 + r];
-  }
-  memcpy(e, pt.e, sizeof pt.e);
-  GDR_CALL(centre_shear(&g, (const double(*)[3])pt.e, um, s->gamma));
+  s8_centre c;
+  GDR_CALL(centre_eval(X, p, &c));
+  centre_strain_of(&c, p, ue, s);
+  memcpy(e, c.e0, sizeof c.e0);
   return 0;
 }
 
@@ -419,5 +438,22 @@ int gdr_shell8_stress(const double X[8][3], const gdr_shell_props *p, const doub
   double e[3][3];
   GDR_CALL(centre_strain(X, p, ue, &s, e));
   el_shell_stress((const double(*)[3])e, p, s.eps, s.kappa, s.gamma, stress, section);
+  return 0;
+}
+
+int gdr_shell8_stress_operator(const double X[8][3], const gdr_shell_props *p,
+                               double op[GDR_SHELL8_NDOF][3][6])
+{
+  s8_centre c;
+  GDR_CALL(centre_eval(X, p, &c));
+  double ue[N8], section[8];
+  memset(ue, 0, sizeof ue);
+  for (int d = 0; d < N8; d++) {
+    gdr_shell_strain s;
+    ue[d] = 1.0;
+    centre_strain_of(&c, p, ue, &s);
+    ue[d] = 0.0;
+    el_shell_stress((const double(*)[3])c.e0, p, s.eps, s.kappa, s.gamma, op[d], section);
+  }
   return 0;
 }

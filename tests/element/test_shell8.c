@@ -173,6 +173,38 @@ static void rotated(const double X[8][3], double Y[8][3], double R[3][3])
   et_map((const double(*)[3])R, T, X, 8, Y);
 }
 
+/* The stress operator is gdr_shell8_stress on each unit displacement, bit for bit, on a
+ * distorted flat and a curved element, without and with an offset (the rigid links). */
+START_TEST(test_stress_operator)
+{
+  double X[2][8][3];
+  flat_elem(X[0]);
+  curved_elem(X[1]);
+  for (int k = 0; k < 4; k++) {
+    gdr_shell_props p = props;
+    p.offset = k % 2 ? 0.5 : 0.0;
+    double op[N8][3][6], ue[N8], st[3][6], sec[8];
+    ck_assert_int_eq(gdr_shell8_stress_operator((const double(*)[3])X[k / 2], &p, op), 0);
+    memset(ue, 0, sizeof ue);
+    int differ = 0;
+    double top = 0.0;
+    for (int d = 0; d < N8; d++) {
+      ue[d] = 1.0;
+      ck_assert_int_eq(gdr_shell8_stress((const double(*)[3])X[k / 2], &p, ue, st, sec), 0);
+      ue[d] = 0.0;
+      for (int s = 0; s < 3; s++) {
+        for (int c = 0; c < 6; c++) {
+          differ += memcmp(&st[s][c], &op[d][s][c], sizeof(double)) != 0;
+          top = fmax(top, fabs(st[s][c]));
+        }
+      }
+    }
+    ck_assert(top > 0.0);
+    ck_assert_msg(differ == 0, "%d of %d operator entries differ", differ, N8 * 18);
+  }
+}
+END_TEST
+
 /* The zero-energy modes of K (element X) beyond the six rigid motions: the null space less
  * its rigid part, each mode's squared norm split into translations along the nodal normals,
  * tangential translations, tangential and normal (drilling) rotations; printed. */
@@ -1244,6 +1276,7 @@ int main(void)
   tcase_add_test(tc, test_plate_frequency);
   tcase_add_test(tc, test_pressure_cylinder);
   tcase_add_test(tc, test_degenerate);
+  tcase_add_test(tc, test_stress_operator);
   tcase_add_test(tc, test_scordelis_lo);
   tcase_add_test(tc, test_pinched_cylinder);
   suite_add_tcase(s, tc);

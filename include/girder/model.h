@@ -337,6 +337,9 @@ int gdr_id_map_insert(gdr_id_map *map, int id, int index, int *prev);
 int gdr_id_map_find(const gdr_id_map *map, int id);
 void gdr_id_map_free(gdr_id_map *map);
 
+/* Abaqus' name of a shell element type (enum gdr_elem_type: "S4R", "S4", "S3", "S8R"), "?" for
+ * another value. */
+const char *gdr_elem_type_name(int type);
 /* Abaqus' name of a discrete element type ("SPRING1" ... "B31"). */
 const char *gdr_discrete_type_name(int type);
 

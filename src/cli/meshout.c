@@ -16,8 +16,6 @@
 
 #define GDR_MESHOUT_PER_LINE 10 /* ids per *NSET / *ELSET data line (ccx allows 16) */
 
-static const char *const type_name[GDR_ELEM_NTYPES] = {"S4R", "S4", "S3", "S8R"};
-
 typedef struct mo {
   gdr_file of;
   FILE *log;
@@ -158,11 +156,11 @@ static void write_mesh(mo *w, const gdr_model *m)
       continue;
     }
     char es[GDR_NAME_LEN];
-    snprintf(es, sizeof es, "E%s", type_name[t]);
+    snprintf(es, sizeof es, "E%s", gdr_elem_type_name(t));
     if (set_name_taken(m, es)) {
-      put(w, "*ELEMENT, TYPE=%s\n", type_name[t]);
+      put(w, "*ELEMENT, TYPE=%s\n", gdr_elem_type_name(t));
     } else {
-      put(w, "*ELEMENT, TYPE=%s, ELSET=%s\n", type_name[t], es);
+      put(w, "*ELEMENT, TYPE=%s, ELSET=%s\n", gdr_elem_type_name(t), es);
     }
     for (int e = 0; e < m->nelems; e++) {
       const gdr_element *el = &m->elems[e];

@@ -2472,13 +2472,12 @@ static int check_s8r_mix(rd *r)
     for (int k = 0; k < gdr_elem_nnodes(el->type) && el->type != GDR_ELEM_S8R && rc == 0; k++) {
       int q = by8[el->node[k]];
       if (q >= 0) {
-        static const char *const tn[GDR_ELEM_NTYPES] = {"S4R", "S4", "S3", "S8R"};
         rc = gdr_deck_error(r->deck, el->src_file, el->src_line, "ELEMENT",
                             "element %d (%s) shares node %d with the S8R element %d (line %d): "
                             "a linear and a quadratic shell do not conform along an edge; mesh "
                             "the shell with one kind",
-                            el->id, tn[el->type], m->nodes[el->node[k]].id, m->elems[q].id,
-                            m->elems[q].src_line);
+                            el->id, gdr_elem_type_name(el->type), m->nodes[el->node[k]].id,
+                            m->elems[q].id, m->elems[q].src_line);
       }
     }
   }

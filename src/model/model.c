@@ -387,6 +387,12 @@ double gdr_model_elem_thickness(const gdr_model *model, int e)
   return model->sections[s].thickness;
 }
 
+const char *gdr_elem_type_name(int type)
+{
+  static const char *const name[GDR_ELEM_NTYPES] = {"S4R", "S4", "S3", "S8R"};
+  return type >= 0 && type < GDR_ELEM_NTYPES ? name[type] : "?";
+}
+
 const char *gdr_discrete_type_name(int type)
 {
   static const char *name[6] = {"SPRING1", "SPRING2", "SPRINGA", "MASS", "ROTARYI", "B31"};

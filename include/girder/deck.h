@@ -35,6 +35,8 @@ typedef struct gdr_deck_line {
   int line;      /* 1-based line number */
   int nfields;   /* comma-separated fields (trailing empty fields after a comma dropped) */
   char **field;  /* trimmed fields; one allocation holding the pointers and the text, owned */
+  int comma_end; /* 1 if the line ends with a comma (an *ELEMENT record continues on the next
+                  * data line while its element lacks nodes), else 0 */
 } gdr_deck_line;
 
 typedef struct gdr_deck_card {

@@ -497,7 +497,7 @@ static int add_data(deck_reader *r, int file, int line, const char *s, size_t le
     return gdr_deck_error(d, file, line, NULL,
                           "expected a keyword line (*KEYWORD) before the first data line");
   }
-  gdr_deck_line dl = {file, line, 0, NULL};
+  gdr_deck_line dl = {file, line, 0, NULL, len > 0 && s[len - 1] == ','};
   GDR_CALL(split_data(s, len, &dl));
   if (dl.nfields == 0) {
     return 0;

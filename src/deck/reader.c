@@ -489,6 +489,74 @@ static int elem_id_taken(const rd *r, int id)
   return gdr_model_elem_index(r->m, id) >= 0 || gdr_id_map_find(&r->dmap, id) >= 0;
 }
 
+/* One element of an *ELEMENT card: its id and nodes from a data line and from the lines that
+ * continue it. A line that ends with a comma continues on the next data line while the element
+ * has fewer nodes than its type takes (Abaqus' rule for elements of many nodes); the element
+ * ends at the first line that does not end with a comma or that completes its nodes. */
+#define RD_REC_MAX (GDR_ELEM_MAXNODES + 2) /* fields kept: the id, the nodes and one more */
+typedef struct rd_record {
+  int id;      /* the element's id (field 1 of its first line) */
+  int n;       /* fields, the id included (only the first RD_REC_MAX are kept) */
+  int nlines;  /* data lines it takes */
+  const gdr_deck_line *last;           /* the last of them */
+  const gdr_deck_line *dl[RD_REC_MAX]; /* the line of field k */
+  int k[RD_REC_MAX];                   /* the field's index on its line */
+} rd_record;
+
+/* The record of the element of nn nodes that starts at data line i of *ELEMENT card c; a record
+ * that a keyword line or the end of the deck cuts is an error at its last line. */
+static int element_record(rd *r, const gdr_deck_card *c, int i, int nn, rd_record *rec)
+{
+  const gdr_deck_line *dl = &c->data[i];
+  GDR_CALL(gdr_deck_field_int(r->deck, c, dl, 0, &rec->id));
+  if (rec->id <= 0) {
+    return line_err(r, c, dl, "field 1: expected a positive element id, got %d", rec->id);
+  }
+  rec->n = 0;
+  rec->nlines = 0;
+  for (;;) {
+    dl = rec->last = &c->data[i + rec->nlines++];
+    for (int k = 0; k < dl->nfields; k++, rec->n++) {
+      if (rec->n < RD_REC_MAX) {
+        rec->dl[rec->n] = dl;
+        rec->k[rec->n] = k;
+      }
+    }
+    if (!dl->comma_end || rec->n - 1 >= nn) {
+      return 0;
+    }
+    if (i + rec->nlines == c->ndata) {
+      break;
+    }
+  }
+  const long next = c - r->deck->cards + 1; /* the card after this one, if any */
+  char buf[640], at[512];
+  if (next < r->deck->ncards) {
+    const gdr_deck_card *nc = &r->deck->cards[next];
+    if (nc->file == dl->file) {
+      snprintf(at, sizeof at, "line %d", nc->line);
+    } else {
+      where(r, nc->file, nc->line, at, sizeof at);
+    }
+    snprintf(buf, sizeof buf, "the keyword line *%s (%s) follows", nc->keyword, at);
+  } else {
+    snprintf(buf, sizeof buf, "the deck ends there");
+  }
+  return line_err(r, c, dl, "element %d: the line ends with a comma, which continues the element "
+                  "on the next data line, but %s (%d of its %d nodes given)", rec->id, buf,
+                  rec->n - 1, nn);
+}
+
+/* "" for an element on one line, else " on lines A-B" (into buf). */
+static const char *record_lines(const rd_record *rec, char *buf, size_t len)
+{
+  buf[0] = '\0';
+  if (rec->nlines > 1) {
+    snprintf(buf, len, " on lines %d-%d", rec->dl[0]->line, rec->last->line);
+  }
+  return buf;
+}
+
 /* *ELEMENT of springs and masses: id, node[, node 2]. */
 static int rd_discrete_elements(rd *r, const gdr_deck_card *c, int dtype, const char *elset)
 {
@@ -500,30 +568,31 @@ static int rd_discrete_elements(rd *r, const gdr_deck_card *c, int dtype, const 
     GDR_CALL(make_name(r, c, c->file, c->line, "an element set name after ELSET=", elset, name));
     GDR_CALL(set = dset_get(r, name, 1));
   }
-  for (int i = 0; i < c->ndata; i++) {
+  rd_record rec = {0};
+  for (int i = 0; i < c->ndata; i += rec.nlines) {
     const gdr_deck_line *dl = &c->data[i];
-    gdr_discrete d = {0, dtype, {-1, -1}, set, -1, dl->line, dl->file};
-    GDR_CALL(gdr_deck_field_int(r->deck, c, dl, 0, &d.id));
-    if (d.id <= 0) {
-      return line_err(r, c, dl, "field 1: expected a positive element id, got %d", d.id);
-    }
-    if (dl->nfields != nn + 1) {
-      return line_err(r, c, dl, "element %d: a %s has %d node%s, got %d", d.id,
-                      gdr_discrete_type_name(dtype), nn,
-                      nn > 1 ? "s" : "", dl->nfields - 1);
+    GDR_CALL(element_record(r, c, i, nn, &rec));
+    gdr_discrete d = {rec.id, dtype, {-1, -1}, set, -1, dl->line, dl->file};
+    if (rec.n != nn + 1) {
+      char lines[48];
+      const gdr_deck_line *at = rec.n > nn + 1 ? rec.dl[nn + 1] : rec.last;
+      return line_err(r, c, at, "element %d: a %s has %d node%s, got %d%s", d.id,
+                      gdr_discrete_type_name(dtype), nn, nn > 1 ? "s" : "", rec.n - 1,
+                      record_lines(&rec, lines, sizeof lines));
     }
     if (elem_id_taken(r, d.id)) {
       return line_err(r, c, dl, "element %d is already defined", d.id);
     }
     for (int k = 0; k < nn; k++) {
       int nid = 0;
-      GDR_CALL(gdr_deck_field_int(r->deck, c, dl, k + 1, &nid));
+      GDR_CALL(gdr_deck_field_int(r->deck, c, rec.dl[k + 1], rec.k[k + 1], &nid));
       if ((d.node[k] = gdr_model_node_index(m, nid)) < 0) {
-        return line_err(r, c, dl, "element %d: node %d is not defined", d.id, nid);
+        return line_err(r, c, rec.dl[k + 1], "element %d: node %d is not defined", d.id, nid);
       }
     }
     if (nn == 2 && d.node[0] == d.node[1]) {
-      return line_err(r, c, dl, "element %d: node %d appears twice", d.id, m->nodes[d.node[0]].id);
+      return line_err(r, c, rec.dl[2], "element %d: node %d appears twice", d.id,
+                      m->nodes[d.node[0]].id);
     }
     GDR_CALL(grow((void **)&m->discrete, &r->disc_cap, m->ndiscrete + 1, sizeof *m->discrete));
     GDR_CALL(gdr_id_map_insert(&r->dmap, d.id, m->ndiscrete, NULL));
@@ -561,31 +630,32 @@ static int rd_element(rd *r, const gdr_deck_card *c)
   }
   gdr_model *m = r->m;
   GDR_CALL(grow((void **)&m->elems, &r->elem_cap, m->nelems + c->ndata, sizeof *m->elems));
-  for (int i = 0; i < c->ndata; i++) {
+  const int nn = gdr_elem_nnodes(etype);
+  rd_record rec = {0};
+  for (int i = 0; i < c->ndata; i += rec.nlines) {
     const gdr_deck_line *dl = &c->data[i];
     gdr_element e = {0};
-    GDR_CALL(gdr_deck_field_int(r->deck, c, dl, 0, &e.id));
-    if (e.id <= 0) {
-      return line_err(r, c, dl, "field 1: expected a positive element id, got %d", e.id);
-    }
-    int nn = gdr_elem_nnodes(etype);
-    if (dl->nfields != nn + 1) {
-      return line_err(r, c, dl, "element %d: expected %d nodes (id, n1, ..., n%d), got %d", e.id,
-                      nn, nn, dl->nfields - 1);
+    GDR_CALL(element_record(r, c, i, nn, &rec));
+    e.id = rec.id;
+    if (rec.n != nn + 1) {
+      char lines[48];
+      const gdr_deck_line *at = rec.n > nn + 1 ? rec.dl[nn + 1] : rec.last;
+      return line_err(r, c, at, "element %d: expected %d nodes (id, n1, ..., n%d), got %d%s",
+                      e.id, nn, nn, rec.n - 1, record_lines(&rec, lines, sizeof lines));
     }
     for (int k = 0; k < GDR_ELEM_MAXNODES; k++) {
       e.node[k] = -1;
     }
     for (int k = 0; k < nn; k++) {
       int nid = 0;
-      GDR_CALL(gdr_deck_field_int(r->deck, c, dl, k + 1, &nid));
+      GDR_CALL(gdr_deck_field_int(r->deck, c, rec.dl[k + 1], rec.k[k + 1], &nid));
       int ni = gdr_model_node_index(m, nid);
       if (ni < 0) {
-        return line_err(r, c, dl, "element %d: node %d is not defined", e.id, nid);
+        return line_err(r, c, rec.dl[k + 1], "element %d: node %d is not defined", e.id, nid);
       }
       for (int j = 0; j < k; j++) {
         if (e.node[j] == ni) {
-          return line_err(r, c, dl, "element %d: node %d appears twice", e.id, nid);
+          return line_err(r, c, rec.dl[k + 1], "element %d: node %d appears twice", e.id, nid);
         }
       }
       e.node[k] = ni;

@@ -288,7 +288,9 @@ static const gdr_keyword_spec table[] = {
      "title of the analysis"},
     {"NODE", GDR_KW_MODEL, 0, p_node, "id, x, y[, z] [m] (one node per line)", "nodes"},
     {"ELEMENT", GDR_KW_MODEL, 0, p_element,
-     "id, n1, n2, n3, n4 (counter-clockwise about the element normal, which defines \"top\")",
+     "id, n1, n2, n3, n4 (counter-clockwise about the element normal, which defines \"top\"; "
+     "S3: 3 nodes, S8R: 8, springs and B31: 2 or 1, MASS, ROTARYI: 1); a line that ends with a "
+     "comma continues on the next while the element lacks nodes",
      "shell elements"},
     {"NSET", GDR_KW_MODEL | GDR_KW_STEP, 0, p_nset,
      "node ids and node set names; with GENERATE: first, last[, increment]", "a node set"},

@@ -1,6 +1,7 @@
 /* test_reader.c — the model reader: nodes, elements, sets (GENERATE, set of sets), materials,
  * sections, controls, BC/load propagation across steps (OP=NEW, symmetry words, GRAV), extension
  * keywords, shape warnings, and every deck error path with its file:line and keyword. */
+#include <dirent.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -1273,6 +1274,180 @@ START_TEST(test_large_sparse_ids)
 }
 END_TEST
 
+/* ------------------------------------------- *ELEMENT data continued on the next data lines */
+
+/* text with every *ELEMENT data line cut after each of its fields: one field a line, every line
+ * of an element but its last ending with a comma, a comment line after the id; *nlines counts
+ * the lines cut (malloc'd) */
+static char *continue_elements(const char *text, int *nlines)
+{
+  size_t cap = 8 * strlen(text) + 64, n = 0;
+  char *out = malloc(cap);
+  int in_elem = 0;
+  *nlines = 0;
+  for (const char *p = text; *p;) {
+    const char *e = strchr(p, '\n');
+    size_t len = e ? (size_t)(e - p) : strlen(p);
+    if (p[0] == '*' && (len < 2 || p[1] != '*')) {
+      in_elem = len >= 8 && strncmp(p, "*ELEMENT", 8) == 0 && (len == 8 || p[8] == ',');
+    }
+    if (!in_elem || p[0] == '*' || !memchr(p, ',', len)) {
+      n += (size_t)snprintf(out + n, cap - n, "%.*s\n", (int)len, p);
+    } else {
+      (*nlines)++;
+      for (size_t a = 0, k = 0; a < len; k++) {
+        size_t b = a;
+        while (b < len && p[b] != ',') {
+          b++;
+        }
+        n += (size_t)snprintf(out + n, cap - n, "  %.*s%s\n%s", (int)(b - a), p + a,
+                              b < len ? "," : "", k == 0 ? "** the element's nodes\n" : "");
+        a = b + 1;
+      }
+    }
+    p += len + (e != NULL);
+  }
+  return out;
+}
+
+/* Every file under a equals its namesake under b byte for byte (run.json, which names the
+ * deck, aside); the files compared are counted in *n. */
+static void same_tree(const char *a, const char *b, int *n)
+{
+  DIR *d = opendir(a);
+  ck_assert_msg(d != NULL, "cannot read %s", a);
+  struct dirent *de;
+  while ((de = readdir(d)) != NULL) {
+    if (de->d_name[0] == '.' || strcmp(de->d_name, "run.json") == 0) {
+      continue;
+    }
+    char pa[1024], pb[1024];
+    snprintf(pa, sizeof pa, "%s/%s", a, de->d_name);
+    snprintf(pb, sizeof pb, "%s/%s", b, de->d_name);
+    struct stat st;
+    ck_assert_int_eq(stat(pa, &st), 0);
+    if (S_ISDIR(st.st_mode)) {
+      same_tree(pa, pb, n);
+      continue;
+    }
+    long na = 0, nb = 0;
+    char *x = tu_read_file(pa, &na), *y = tu_read_file(pb, &nb);
+    ck_assert_msg(na == nb && memcmp(x, y, (size_t)na) == 0, "%s differs from %s", pb, pa);
+    free(x);
+    free(y);
+    (*n)++;
+  }
+  closedir(d);
+}
+
+/* the same elements, of the same types, on the same nodes, with the same sections and sets */
+static void same_elements(const gdr_model *a, const gdr_model *b)
+{
+  ck_assert_int_eq(a->nnodes, b->nnodes);
+  ck_assert_int_eq(a->nelems, b->nelems);
+  ck_assert_int_eq(a->ndiscrete, b->ndiscrete);
+  ck_assert_int_eq(a->nelsets, b->nelsets);
+  for (int e = 0; e < a->nelems; e++) {
+    const gdr_element *x = &a->elems[e], *y = &b->elems[e];
+    ck_assert_int_eq(x->id, y->id);
+    ck_assert_int_eq(x->type, y->type);
+    ck_assert_int_eq(x->section, y->section);
+    ck_assert_int_eq(memcmp(x->node, y->node, sizeof x->node), 0);
+  }
+  for (int e = 0; e < a->ndiscrete; e++) {
+    const gdr_discrete *x = &a->discrete[e], *y = &b->discrete[e];
+    ck_assert_int_eq(x->id, y->id);
+    ck_assert_int_eq(x->type, y->type);
+    ck_assert_int_eq(x->node[0], y->node[0]);
+    ck_assert_int_eq(x->node[1], y->node[1]);
+    ck_assert_int_eq(x->dset, y->dset);
+    ck_assert_int_eq(x->prop, y->prop);
+  }
+  for (int s = 0; s < a->nelsets; s++) {
+    ck_assert_int_eq(a->elsets[s].n, b->elsets[s].n);
+    ck_assert_int_eq(memcmp(a->elsets[s].item, b->elsets[s].item,
+                            sizeof(int) * (size_t)a->elsets[s].n), 0);
+  }
+}
+
+/* Decks of every element type girder reads, once as written (an element a line) and once with
+ * every element continued over a line per field: the same model, and the same result files. */
+START_TEST(test_element_continuation)
+{
+  static const char *const decks[] = {"mixed-strip", "springs-plate", "beam-rect",
+                                      "twisted-beam-6x1-s8r"};
+  for (int i = 0; i < 4; i++) {
+    char path[256], tag[64];
+    snprintf(path, sizeof path, "input/verification/%s.inp", decks[i]);
+    char *text = tu_read_file(path, NULL);
+    int ncut = 0;
+    char *cont = continue_elements(text, &ncut);
+    ck_assert_int_gt(ncut, 0);
+    snprintf(tag, sizeof tag, "one-%s", decks[i]);
+    const char *one = tu_scratch_deck(tag, text);
+    snprintf(tag, sizeof tag, "cont-%s", decks[i]);
+    const char *many = tu_scratch_deck(tag, cont);
+    gdr_model *a = NULL, *b = NULL;
+    ck_assert_msg(gdr_reader_read(one, NULL, &a) == 0, "%s: %s", one, gdr_error_last());
+    ck_assert_msg(gdr_reader_read(many, NULL, &b) == 0, "%s: %s", many, gdr_error_last());
+    same_elements(a, b);
+    gdr_model_destroy(&a);
+    gdr_model_destroy(&b);
+    snprintf(tag, sizeof tag, "run-one-%s", decks[i]);
+    const char *out_one = tu_run_deck(tag, one);
+    snprintf(tag, sizeof tag, "run-cont-%s", decks[i]);
+    const char *out_many = tu_run_deck(tag, many);
+    int nfiles = 0;
+    same_tree(out_one, out_many, &nfiles);
+    ck_assert_int_gt(nfiles, 0);
+    printf("reader: %s: %d element lines continued field by field, the same model and %d "
+           "result files\n", decks[i], ncut, nfiles);
+    free(text);
+    free(cont);
+  }
+  /* a continuation split anywhere; a comma after an element's last node continues nothing */
+  gdr_model *m = read_ok("cont-split.inp", variant(14, "11, 1,\n** two more\n2, 5,\n4,", NULL),
+                         NULL);
+  ck_assert_int_eq(m->nelems, 4);
+  ck_assert_int_eq(m->elems[0].src_line, 14);
+  ck_assert_int_eq(m->nodes[m->elems[0].node[3]].id, 4);
+  ck_assert_int_eq(m->elems[1].id, 12);
+  ck_assert_int_eq(m->elems[1].src_line, 18);
+  gdr_model_destroy(&m);
+}
+END_TEST
+
+/* A continued element with too many or too few nodes, or cut by a keyword line or the end of
+ * the deck, is an error at the line concerned. */
+START_TEST(test_errors_element_continuation)
+{
+  expect_fail("cont-cut.inp", variant(17, "14, 5, 6,", NULL), 17, "ELEMENT",
+              "element 14: the line ends with a comma, which continues the element on the next "
+              "data line, but the keyword line *MATERIAL (line 18) follows (2 of its 4 nodes "
+              "given)");
+  expect_fail("cont-eof.inp", variant(0, NULL, "*ELEMENT, TYPE=S3, ELSET=PLATE\n15, 1, 2,\n"), 26,
+              "ELEMENT", "element 15: the line ends with a comma, which continues the element on "
+              "the next data line, but the deck ends there (2 of its 3 nodes given)");
+  expect_fail("cont-many.inp", variant(17, "14, 5, 6,\n9, 8, 7", NULL), 18, "ELEMENT",
+              "element 14: expected 4 nodes (id, n1, ..., n4), got 5 on lines 17-18");
+  expect_fail("cont-few.inp", variant(17, "14, 5,\n6, 9", NULL), 18, "ELEMENT",
+              "element 14: expected 4 nodes (id, n1, ..., n4), got 3 on lines 17-18");
+  expect_fail("cont-node.inp", variant(17, "14, 5, 6,\n99, 8", NULL), 18, "ELEMENT",
+              "element 14: node 99 is not defined");
+  expect_fail("cont-field.inp", variant(17, "14, 5,\n6, x9, 8", NULL), 18, "ELEMENT",
+              "field 2: expected an integer");
+  expect_fail("cont-twice.inp", variant(17, "14, 5, 6,\n9, 5", NULL), 18, "ELEMENT",
+              "element 14: node 5 appears twice");
+  expect_fail("cont-spring.inp",
+              variant(0, NULL, "*ELEMENT, TYPE=SPRING2, ELSET=S\n21, 1,\n*NSET, NSET=N\n1\n"), 26,
+              "ELEMENT", "element 21: the line ends with a comma, which continues the element on "
+              "the next data line, but the keyword line *NSET (line 27) follows (1 of its 2 nodes "
+              "given)");
+  expect_fail("cont-mass.inp", variant(0, NULL, "*ELEMENT, TYPE=MASS, ELSET=M\n21,\n1, 2\n"), 27,
+              "ELEMENT", "element 21: a MASS has 1 node, got 2 on lines 26-27");
+}
+END_TEST
+
 int main(void)
 {
   gdr_warn_set_quiet(1);
@@ -1286,6 +1461,7 @@ int main(void)
   tcase_add_test(tm, test_shape_warnings);
   tcase_add_test(tm, test_triangles_mixed);
   tcase_add_test(tm, test_s8r);
+  tcase_add_test(tm, test_element_continuation);
   tcase_add_test(tm, test_output_requests);
   tcase_add_test(tm, test_committed_decks);
   tcase_add_test(tm, test_large_sparse_ids);
@@ -1306,6 +1482,7 @@ int main(void)
   tcase_add_test(te, test_errors_sets_conditions);
   tcase_add_test(te, test_errors_steps_structure);
   tcase_add_test(te, test_errors_files);
+  tcase_add_test(te, test_errors_element_continuation);
   suite_add_tcase(s, te);
   Suite *all[] = {s, NULL};
   return tu_run_suites(all);

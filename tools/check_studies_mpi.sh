@@ -48,8 +48,10 @@ if [ -n "$mpi" ]; then
   [ "$st" -ne 0 ] && [ "$st" -ne 124 ] || { cat "$tmp/fail.log"; fail "a failing case: exit $st"; }
   n=$(grep -c "^error: \*PASSAGE SWEEP: case 2 of 6" "$tmp/fail.log" || true)
   [ "$n" -eq 1 ] || { cat "$tmp/fail.log"; fail "the failing case's message $n times, not once"; }
-  grep -q "GIRDER_TEST_FAIL_CASE=2 stops this case.*(rank 1() at rank 1" "$tmp/fail.log" ||
-    { cat "$tmp/fail.log"; fail "the message is not rank 1's"; }
+  # under --trace, rank 1's entries name its function and source line, marked with its rank
+  at="(rank 1: [A-Za-z_0-9]*() at src/[a-z_0-9/]*\.c:[0-9][0-9]*)"
+  grep -q "GIRDER_TEST_FAIL_CASE=2 stops this case.*$at" "$tmp/fail.log" ||
+    { cat "$tmp/fail.log"; fail "the message is not rank 1's, at its source"; }
   [ ! -e "$tmp/fail" ] || fail "a failed run left its output directory"
   echo "ok: a case failing on rank 1 ended both ranks (exit $st) with its message"
 fi

@@ -17,15 +17,26 @@ static int alone;
 
 #define DIST_POLL_NS 200000L /* between two tests of a request that is not done [ns] */
 
-/* The error chain as it crosses ranks: codes, lines and messages (the function and file names
- * are addresses of the sending process). */
+#define WIRE_FUNC 64  /* bytes of a function's name sent with an error entry */
+#define WIRE_FILE 160 /* bytes of a source file's name */
+
+/* The error chain as it crosses ranks: codes, lines, messages, and the function and source file
+ * of every entry by their text (the entries' pointers are addresses of the sending process). */
 typedef struct wire_chain {
   int code, n;
   struct {
     int code, line;
+    char func[WIRE_FUNC];
+    char file[WIRE_FILE];
     char msg[GDR_ERROR_LEN];
   } e[GDR_ERROR_DEPTH];
 } wire_chain;
+
+/* The names of the entries another rank's chain put on this one, its function marked with its
+ * rank ("rank 1: fn", printed "rank 1: fn() at src/x.c:12" by --trace): error entries hold
+ * static strings; the next failed agreement, which clears the chain first, reuses them. */
+static char wire_func[GDR_ERROR_DEPTH][WIRE_FUNC + 24];
+static char wire_file[GDR_ERROR_DEPTH][WIRE_FILE];
 
 static int started(void)
 {
@@ -123,6 +134,8 @@ int gdr_dist_agree(int rc)
     for (int i = 0; i < c.n; i++) {
       w->e[i].code = c.entry[i].code;
       w->e[i].line = c.entry[i].line;
+      snprintf(w->e[i].func, sizeof w->e[i].func, "%s", c.entry[i].func ? c.entry[i].func : "?");
+      snprintf(w->e[i].file, sizeof w->e[i].file, "%s", c.entry[i].file ? c.entry[i].file : "?");
       memcpy(w->e[i].msg, c.entry[i].msg, sizeof w->e[i].msg);
     }
   }
@@ -131,14 +144,15 @@ int gdr_dist_agree(int rc)
   }
   const int code = w->code;
   if (rank != first) {
-    static char where[32];
-    snprintf(where, sizeof where, "rank %d", first);
     gdr_error_clear();
     for (int i = 0; i < w->n; i++) {
+      snprintf(wire_func[i], sizeof wire_func[i], "rank %d: %s", first, w->e[i].func);
+      snprintf(wire_file[i], sizeof wire_file[i], "%s", w->e[i].file);
       if (w->e[i].msg[0]) {
-        gdr_error_push(w->e[i].code, where, where, w->e[i].line, "%s", w->e[i].msg);
+        gdr_error_push(w->e[i].code, wire_func[i], wire_file[i], w->e[i].line, "%s",
+                       w->e[i].msg);
       } else {
-        gdr_error_frame(w->e[i].code, where, where, w->e[i].line);
+        gdr_error_frame(w->e[i].code, wire_func[i], wire_file[i], w->e[i].line);
       }
     }
   }

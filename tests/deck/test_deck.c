@@ -74,6 +74,8 @@ START_TEST(test_basic_cards)
   ck_assert_int_eq(n->data[0].nfields, 4);
   ck_assert_int_eq(n->data[0].line, 6);
   ck_assert_int_eq(n->data[1].nfields, 3); /* trailing comma dropped */
+  ck_assert_int_eq(n->data[0].comma_end, 0);
+  ck_assert_int_eq(n->data[1].comma_end, 1); /* and kept as the line's end */
   double x = 0.0;
   ck_assert_int_eq(gdr_deck_field_double(d, n, &n->data[1], 1, &x), 0);
   ck_assert_double_eq_tol(x, 125.0, 1e-12);
@@ -92,6 +94,7 @@ START_TEST(test_basic_cards)
   ck_assert_ptr_null(gdr_deck_param_get(s, "NOPE", &present));
   ck_assert_int_eq(present, 0);
   ck_assert_int_eq(s->data[0].nfields, 1);
+  ck_assert_int_eq(s->data[0].comma_end, 1);
   ck_assert_str_eq(d->cards[4].keyword, "END STEP");
   ck_assert_int_eq(d->cards[4].line, 11);
   gdr_deck_destroy(&d);
@@ -134,13 +137,16 @@ END_TEST
 START_TEST(test_crlf_fields)
 {
   char *dir = (char *)tu_scratch_dir("deck"); /* owned here */
-  char *p = put(dir, "crlf2.inp", "*ELSET, ELSET=E\r\n7, 9\r\n*STATIC\r\n");
+  char *p = put(dir, "crlf2.inp", "*ELSET, ELSET=E\r\n7, 9\r\n8, \t\r\n*STATIC\r\n");
   gdr_deck *d = NULL;
   ck_assert_int_eq(gdr_deck_read(p, &d), 0);
   ck_assert_int_eq(d->ncards, 2);
   ck_assert_str_eq(d->cards[0].param[0].value, "E");
   ck_assert_int_eq(d->cards[0].data[0].nfields, 2);
   ck_assert_str_eq(d->cards[0].data[0].field[1], "9");
+  ck_assert_int_eq(d->cards[0].data[0].comma_end, 0);
+  ck_assert_int_eq(d->cards[0].data[1].nfields, 1);
+  ck_assert_int_eq(d->cards[0].data[1].comma_end, 1); /* the comma before the blanks and CR */
   ck_assert_str_eq(d->cards[1].keyword, "STATIC");
   gdr_deck_destroy(&d);
   free(p);

@@ -38,8 +38,11 @@
  *   drilling: a penalty kd / 2 * integral (theta . n - omega)^2 dA at the 3x3 Gauss points,
  *   theta = sum N_i theta_i, n the surface normal, omega = (e2 . G0 e1 - e1 . G0 e2) / 2 the
  *   in-plane rotation of the mid-surface (Hughes & Brezzi, CMAME 72 (1989) 105-121), with
- *   kd = GDR_SHELL8_DRILL alpha_d G t: zero for every rigid motion and for in-plane fields
- *   whose rotation the nodes carry, small beside the membrane stiffness.
+ *   kd = GDR_SHELL8_DRILL alpha_d G t (the S4's penalty): zero for every rigid motion and for
+ *   in-plane fields whose rotation the nodes carry. The drilling rotations' own modes (their
+ *   rotary inertia on the penalty) lie near sqrt(12 kd / (rho t^3)): with kd = G t far above
+ *   a deck's structural modes (a smaller penalty put a band of them among the first modes of
+ *   a thick slab).
  *   mass: consistent, 3x3 Gauss: rho t N_i N_j on the translations and rho t^3/12 N_i N_j on
  *   all three rotations (the S4 choice); lumped: HRZ (Hinton, Rock & Zienkiewicz, Earthq. Eng.
  *   Struct. Dyn. 4 (1976) 245-249), the consistent diagonal scaled to the element's total
@@ -56,7 +59,7 @@
 #include "girder/shell.h"
 
 #define GDR_SHELL8_NDOF 48
-#define GDR_SHELL8_DRILL 1e-3 /* drilling penalty kd = GDR_SHELL8_DRILL alpha_d G t [-] */
+#define GDR_SHELL8_DRILL 1.0 /* drilling penalty kd = GDR_SHELL8_DRILL alpha_d G t [-] */
 
 /* Element stiffness K (48 x 48) for the nodes on the reference surface (p->offset as for the
  * S4: a fraction of t, SPOS = 0.5, SNEG = -0.5, 0 = the mid-surface). GDR_ERR_ELEMENT for a

@@ -909,6 +909,50 @@ START_TEST(test_plate_frequency)
 }
 END_TEST
 
+/* The drilling rotations carry rotary inertia (rho t^3 / 12, as every rotation) and only the
+ * penalty's stiffness, so with every translation held their lowest mode is a drilling mode at
+ * about omega^2 = 12 kd / (rho t^3). It must lie well above the plate's own first mode, or the
+ * first modes of a thick deck take a band of spurious drilling modes (kd = 1e-3 G t put them at
+ * 0.3 of the fundamental here). The hard simply supported square plate a = 1, t = 0.2, 4 x 4. */
+START_TEST(test_drilling_modes)
+{
+  double w1 = 0.0, wr = 0.0;
+  for (int held = 0; held < 2; held++) {
+    gdr_shell_props p = props;
+    p.t = 0.2;
+    const surf s = {0, 1.0, 1.0, 0.0, 0.0};
+    mesh8 g = mesh8_new(&s, 4, 4);
+    mesh8_assemble(&g, &p, 0.0, NULL, 1);
+    for (int k = 0; k <= 8; k++) {
+      for (int i = 0; i <= 8; i++) {
+        int id = node_at(&g, i, k);
+        if (id < 0) {
+          continue;
+        }
+        fix(g.m, id, held ? "123" : "126"); /* the translations / the plate problem */
+        if (!held && (i == 0 || i == 8)) {
+          fix(g.m, id, "34");
+        }
+        if (!held && (k == 0 || k == 8)) {
+          fix(g.m, id, "35");
+        }
+      }
+    }
+    double *w = malloc(sizeof(double) * g.m->n);
+    ck_assert_ptr_nonnull(w);
+    et_eigen(g.m, w);
+    *(held ? &wr : &w1) = sqrt(w[0]);
+    free(w);
+    mesh8_free(&g);
+  }
+  double G = props.E / (2.0 * (1.0 + props.nu)), kd = GDR_SHELL8_DRILL * G * 0.2;
+  printf("verification: S8R thick plate t/a = 0.2, 4x4: first mode %.1f rad/s; translations held, "
+         "lowest (drilling) mode %.1f rad/s (%.2f of it; sqrt(12 kd / (rho t^3)) = %.1f)\n",
+         w1, wr, wr / w1, sqrt(12.0 * kd / (props.rho * 0.008)));
+  ck_assert_msg(wr > 3.0 * w1, "drilling mode at %.3g of the fundamental", wr / w1);
+}
+END_TEST
+
 /* A long cylinder under internal pressure q (a quarter of the section, 2 x nt elements, R = 2,
  * t = 0.02; symmetry at y = 0 and z = 0 and at x = 0, the far end held against rotation but
  * free to slide, as a slice of an infinite tube): hoop force
@@ -1277,6 +1321,7 @@ int main(void)
   tcase_add_test(tc, test_pressure_cylinder);
   tcase_add_test(tc, test_degenerate);
   tcase_add_test(tc, test_stress_operator);
+  tcase_add_test(tc, test_drilling_modes);
   tcase_add_test(tc, test_scordelis_lo);
   tcase_add_test(tc, test_pinched_cylinder);
   suite_add_tcase(s, tc);

@@ -6,8 +6,9 @@
 # Usage: tools/bench_modal.sh [-r REPEATS] [-f "1 2 4 8"] [-t "1 2"] [-o ORDERINGS] [-e METHODS]
 #                             [-n "1 2"] [-c] [-b BUILD_DIR]
 #   -f  refinement factors (default 1), -t thread settings (default 1: OMP_THREAD_LIMIT and
-#   OPENBLAS_NUM_THREADS), -r repeats per setting (default 3; the machine may be shared, so
-#   the table keeps every run and the summary line takes the fastest), -e eigensolver paths
+#   OPENBLAS_NUM_THREADS, and girder's --threads), -r repeats per setting (default 3; the
+#   machine may be shared, so the repeats go round all settings in turn, the table keeps every
+#   run and the summary gives ranges and medians), -e eigensolver paths
 #   ("default", lanczos, arpack, slepc: the deck's *FREQUENCY, SOLVER=; block, auto: the
 #   GIRDER_EIGEN override of the command line; default "default"; slepc runs
 #   BUILD/girder-mpi under mpirun on each rank count of -n, default 1), -c also times CalculiX (ccx, its default threads) on the same deck written by
@@ -55,6 +56,7 @@ for F in $FACTORS; do
        keep && !/^\*\*/ { print }
        /^\*END STEP/ { exit }' input/box40.inp |
     sed -e "s/NX=200/NX=$nx/" -e "s/NAROUND=24/NAROUND=$na/" >"$deck"
+  for r in $(seq "$REP"); do
   for T in $THREADS; do
     for ord in $ORDERINGS; do
      for meth in $METHODS; do
@@ -69,7 +71,6 @@ for F in $FACTORS; do
       ranks=1
       [ "$meth" = slepc ] && ranks=$RANKS
       for nr in $ranks; do
-      for r in $(seq "$REP"); do
         run=("$GIRDER")
         if [ "$meth" = slepc ]; then
           # as root Open MPI wants both ALLOW variables; two ranks may share fewer cores
@@ -94,11 +95,25 @@ for F in $FACTORS; do
               meth, "x" F, T, ord "(" ordu ")", r, neq, mesh, a, f, l, s, nop, 1000 * s / nop, nnzl,
               fl == "" ? "-" : fl, sum4, tot, rss }'
       done
-      done
      done
     done
   done
-done
+  done
+done | tee "$tmp/rows"
+# ranges and medians per path, level and thread setting; step = assembly + factor + Lanczos
+awk '$2 ~ /^x[0-9]/ {
+       k = $1 " " $2 " thr " $3 " " $4; if (!(k in n)) order[++nk] = k
+       m = ++n[k]; v["asm", k, m] = $8; v["factor", k, m] = $9; v["lanczos", k, m] = $10
+       v["step", k, m] = $8 + $9 + $10; v["rss", k, m] = $18; nop[k] = $12 }
+     function stat(f, k,   m, i, j, t, a) {
+       m = n[k]; for (i = 1; i <= m; i++) a[i] = v[f, k, i]
+       for (i = 1; i <= m; i++) for (j = i + 1; j <= m; j++) if (a[j] < a[i]) { t = a[i]; a[i] = a[j]; a[j] = t }
+       return sprintf("%s %.3f-%.3f (median %.3f)", f, a[1], a[m], m % 2 ? a[(m + 1) / 2] : (a[m / 2] + a[m / 2 + 1]) / 2) }
+     END { if (nk) print "summary: ranges (medians) of " n[order[1]] " alternated runs"
+           for (i = 1; i <= nk; i++) { k = order[i]
+             printf "%s, n_op %d: %s, %s, %s, %s\n", k, nop[k], stat("step", k), stat("asm", k),
+               stat("factor", k), stat("lanczos", k) } }' "$tmp/rows"
+echo "load average: $(cut -d' ' -f1-3 /proc/loadavg)"
 if [ "$CCX" = 1 ]; then
   # the whole girder run against CalculiX on the same deck, alternated (ccx expands S4R into
   # C3D8R bricks: docs/modal.md), wall seconds

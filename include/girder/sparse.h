@@ -44,11 +44,6 @@ int gdr_csc_from_triplets_chunked(const gdr_triplets *t, size_t chunk, gdr_csc *
 /* y = A x for a symmetric upper-stored matrix (y must not alias x). */
 void gdr_csc_symv(const gdr_csc *a, const double *x, double *y);
 
-/* Y = A X for k vectors (X, Y: n x k, column-major, leading dimension n; Y must not alias X) in
- * one pass over A: each column of Y is gdr_csc_symv's, bit for bit (the same additions in the
- * same order), but A is read once for all k instead of k times. */
-void gdr_csc_symv_multi(const gdr_csc *a, int k, const double *x, double *y);
-
 /* Copy of a without its explicitly stored zeros (same order, same symmetry flag): a consistent
  * shell mass assembled on the stiffness pattern is three quarters zeros. [out] *out owned. */
 int gdr_csc_copy_nonzero(const gdr_csc *a, gdr_csc **out);

@@ -354,15 +354,10 @@ done:
   return rc;
 }
 
-/* Eigenvectors per pass of the residual check over K and M (gdr_csc_symv_multi): K is read once
- * for this many vectors (at x8 it is 620 MB). The workspace, 2 n of this many doubles, is taken
- * after the Lanczos basis is freed, so it does not add to the peak. */
-#define GDR_EIGEN_POST_GROUP 8
-
 /* Rayleigh quotients (adding sigma M to K rounds away small eigenvalues), M-normalisation,
  * residuals, ascending order; phi (n x nev) in place. [out] the largest residual. */
 static int postprocess(const gdr_csc *K, const gdr_csc *Mz, int nev, double *phi, double *lambda,
-                       double *residual, long *n_mx, double *worst)
+                       double *residual, double *kz, double *mz, long *n_mx, double *worst)
 {
   const int n = K->n;
   size_t nn = (size_t)n;
@@ -370,25 +365,15 @@ static int postprocess(const gdr_csc *K, const gdr_csc *Mz, int nev, double *phi
   for (int j = 0; j < n; j++) {
     kscale = fmax(kscale, fabs(gdr_csc_diag(K, j)));
   }
-  const int ng = nev < GDR_EIGEN_POST_GROUP ? nev : GDR_EIGEN_POST_GROUP;
-  double *kg = gdr_mem_alloc(2 * nn * (size_t)ng * sizeof *kg);
-  GDR_CHECK(kg, GDR_ERR_NOMEM, "out of memory for the residuals of %d eigenvectors of order %d",
-            ng, n);
-  double *mg = kg + nn * (size_t)ng;
-  int rc = 0;
   *worst = 0.0;
   for (int k = 0; k < nev; k++) {
     double *z = phi + (size_t)k * nn;
-    if (k % ng == 0) {
-      int kc = nev - k < ng ? nev - k : ng;
-      gdr_csc_symv_multi(Mz, kc, z, mg);
-      gdr_csc_symv_multi(K, kc, z, kg);
-    }
-    const double *mz = mg + (size_t)(k % ng) * nn, *kz = kg + (size_t)(k % ng) * nn;
+    gdr_csc_symv(Mz, z, mz);
+    gdr_csc_symv(K, z, kz);
     (*n_mx)++;
     double zmz = dot(z, mz, n), zkz = dot(z, kz, n);
-    GDR_CHECK_GOTO(rc, done, zmz > 0.0, GDR_ERR_NUMERIC,
-                   "eigenvector %d has non-positive mass z'Mz = %g", k + 1, zmz);
+    GDR_CHECK(zmz > 0.0, GDR_ERR_NUMERIC, "eigenvector %d has non-positive mass z'Mz = %g", k + 1,
+              zmz);
     double lam = zkz / zmz, s = 1.0 / sqrt(zmz);
     double rn = 0.0, kn = 0.0, mn = 0.0, zn = 0.0;
     for (int i = 0; i < n; i++) {
@@ -411,8 +396,6 @@ static int postprocess(const gdr_csc *K, const gdr_csc *Mz, int nev, double *phi
       *worst = residual[k]; /* NaN propagates as the worst */
     }
   }
-  free(kg);
-  kg = NULL;
   /* ascending order (dseupd's order may differ, and Rayleigh quotients can swap neighbours) */
   for (int a = 1; a < nev; a++) {
     for (int b = a; b > 0 && lambda[b - 1] > lambda[b]; b--) {
@@ -430,9 +413,7 @@ static int postprocess(const gdr_csc *K, const gdr_csc *Mz, int nev, double *phi
       }
     }
   }
-done:
-  free(kg);
-  return rc;
+  return 0;
 }
 
 /* The checks of the problem and the options; [out] *nm the DOFs that carry mass, *ncv the
@@ -510,16 +491,18 @@ static int result_create(int n, int nev, gdr_eigen_result **out)
 /* The blocked path with its post-processing; its residuals must meet
  * GDR_EIGEN_RESIDUAL_LIMIT. The Ritz vectors are purified from the Lanczos relation; when that
  * fails the residual check the run is repeated with purification by a solve (eigen_block.c:
- * it happens when the Krylov space fills the range of OP, as with a lumped mass on few DOFs). */
+ * it happens when the Krylov space fills the range of OP, as with a lumped mass on few DOFs).
+ * kz, mz: n-vectors of workspace. */
 static int block_solve(const gdr_factor *F, const gdr_csc *K, const gdr_csc *Mz, int nm,
-                       const gdr_eigen_opts *o, int maxiter, gdr_eigen_result *res, long *n_mx)
+                       const gdr_eigen_opts *o, int maxiter, gdr_eigen_result *res, double *kz,
+                       double *mz, long *n_mx)
 {
   const int nev = o->nev;
   double worst = 0.0;
   for (int by_solve = 0; by_solve < 2; by_solve++) {
     GDR_CALL(gdr_eigen_block_run(F, Mz, K->n, nev, nm, o, maxiter, by_solve, res->phi,
                                  &res->stats, n_mx));
-    GDR_CALL(postprocess(K, Mz, nev, res->phi, res->lambda, res->residual, n_mx, &worst));
+    GDR_CALL(postprocess(K, Mz, nev, res->phi, res->lambda, res->residual, kz, mz, n_mx, &worst));
     if (worst <= GDR_EIGEN_RESIDUAL_LIMIT) {
       return 0;
     }
@@ -533,7 +516,8 @@ static int block_solve(const gdr_factor *F, const gdr_csc *K, const gdr_csc *Mz,
  * asked for or when the blocked path does not converge under GDR_EIGEN_AUTO (the factor is
  * still good, so ARPACK runs on it and the handled failure is forgotten). */
 static int lanczos(const gdr_factor *F, const gdr_csc *K, const gdr_csc *Mz, int nm, int ncv,
-                   const gdr_eigen_opts *o, double sigma, gdr_eigen_result *res, long *n_mx)
+                   const gdr_eigen_opts *o, double sigma, gdr_eigen_result *res, double *kz,
+                   double *mz, long *n_mx)
 {
   const int n = K->n, nev = o->nev;
   int maxiter = o->maxiter > 0 ? o->maxiter : GDR_EIGEN_MAXITER;
@@ -541,7 +525,7 @@ static int lanczos(const gdr_factor *F, const gdr_csc *K, const gdr_csc *Mz, int
   if (o->method != GDR_EIGEN_ARPACK) {
     gdr_progress_begin(o->progress, "frequency: blocked shift-invert Lanczos", 0);
     int errs_before = gdr_error_count();
-    int rc = block_solve(F, K, Mz, nm, o, maxiter, res, n_mx);
+    int rc = block_solve(F, K, Mz, nm, o, maxiter, res, kz, mz, n_mx);
     if (!(rc == GDR_ERR_NOT_CONVERGED && o->method == GDR_EIGEN_AUTO)) {
       GDR_CALL(rc);
       return 0;
@@ -553,7 +537,7 @@ static int lanczos(const gdr_factor *F, const gdr_csc *K, const gdr_csc *Mz, int
   }
   gdr_progress_begin(o->progress, "frequency: ARPACK shift-invert Lanczos", 0);
   GDR_CALL(arpack_run(F, Mz, n, nev, ncv, o->tol, maxiter, sigma, res->phi, &res->stats, n_mx));
-  GDR_CALL(postprocess(K, Mz, nev, res->phi, res->lambda, res->residual, n_mx, &worst));
+  GDR_CALL(postprocess(K, Mz, nev, res->phi, res->lambda, res->residual, kz, mz, n_mx, &worst));
   return 0;
 }
 
@@ -576,6 +560,7 @@ int gdr_eigen_solve(const gdr_csc *K, const gdr_csc *M, const gdr_eigen_opts *op
   const gdr_csc *Mz = M;
   gdr_factor *F = NULL;
   gdr_eigen_result *res = NULL;
+  double *kz = NULL, *mz = NULL;
   double sigma = 0.0;
   int tries = 0;
   double t0 = gdr_timing_now();
@@ -584,10 +569,14 @@ int gdr_eigen_solve(const gdr_csc *K, const gdr_csc *M, const gdr_eigen_opts *op
   double t_factor = gdr_timing_now() - t0;
   gdr_csc_destroy(&A);
   GDR_CALL_GOTO(rc, done, mass_without_zeros(M, &Mcopy, &Mz));
+  kz = malloc((size_t)n * sizeof *kz);
+  mz = malloc((size_t)n * sizeof *mz);
   GDR_CALL_GOTO(rc, done, result_create(n, o.nev, &res));
+  GDR_CHECK_GOTO(rc, done, kz && mz, GDR_ERR_NOMEM, "out of memory for %d eigenvectors of order %d",
+                 o.nev, n);
 
   long n_mx = 0;
-  GDR_CALL_GOTO(rc, done, lanczos(F, K, Mz, nm, ncv, &o, sigma, res, &n_mx));
+  GDR_CALL_GOTO(rc, done, lanczos(F, K, Mz, nm, ncv, &o, sigma, res, kz, mz, &n_mx));
   gdr_eigen_stats *st = &res->stats;
   st->sigma = sigma;
   st->n_shift_tries = tries;
@@ -609,5 +598,7 @@ done:
   gdr_csc_destroy(&Mcopy);
   gdr_factor_destroy(&F);
   gdr_eigen_result_destroy(&res);
+  free(kz);
+  free(mz);
   return rc;
 }

@@ -110,12 +110,15 @@ static int blk_op(blk_lanczos *L, const double *b, double *x, int nrhs)
   return 0;
 }
 
-/* Y = M X for a block in one pass over M (gdr_csc_symv_multi: each column bit for bit the
- * single product). On box40 M fits in the cache and column by column was as fast; at x8 M is
- * 140 MB and the single pass reads it once a block instead of b times. */
+/* Y = M X for a block, column by column: as fast on box40 as one pass over M for the block
+ * through row-major copies (1.7-2.3 against 1.9-2.2 ms for 8 columns), without the copies'
+ * 2 n b doubles. */
 static void blk_mx(blk_lanczos *L, const double *X, double *Y)
 {
-  gdr_csc_symv_multi(L->Mz, L->b, X, Y);
+  const size_t nn = (size_t)L->n;
+  for (int c = 0; c < L->b; c++) {
+    gdr_csc_symv(L->Mz, X + (size_t)c * nn, Y + (size_t)c * nn);
+  }
   *L->n_mx += L->b;
 }
 
@@ -388,7 +391,9 @@ static int blk_ritz_vectors(blk_lanczos *L, int pa, int nev, int by_solve, doubl
   if (by_solve) {
     double *My = malloc(nn * (size_t)nev * sizeof *My);
     GDR_CHECK(My, GDR_ERR_NOMEM, "out of memory for %d Ritz vectors", nev);
-    gdr_csc_symv_multi(L->Mz, nev, phi, My);
+    for (int k = 0; k < nev; k++) {
+      gdr_csc_symv(L->Mz, phi + (size_t)k * nn, My + (size_t)k * nn);
+    }
     *L->n_mx += nev;
     int rc = blk_op(L, My, phi, nev);
     free(My);

@@ -380,61 +380,6 @@ void gdr_csc_symv(const gdr_csc *a, const double *x, double *y)
   }
 }
 
-/* Vectors per pass of gdr_csc_symv_multi: the sums of a column live in registers/the stack. */
-#define GDR_SYMV_MULTI 8
-
-/* Columns [c0, c0 + k) of the product, k <= GDR_SYMV_MULTI; each column follows gdr_csc_symv's
- * loop exactly (so the same roundings), the entries read once for all k. */
-static void symv_cols(const gdr_csc *a, int k, const double *x, double *y)
-{
-  const int n = a->n;
-  const size_t nn = (size_t)n;
-  const int *cp = a->colptr, *ri = a->rowidx;
-  const double *v = a->val;
-  for (int c = 0; c < k; c++) {
-    memset(y + (size_t)c * nn, 0, nn * sizeof *y);
-  }
-  for (int j = 0; j < n; j++) {
-    int p = cp[j], end = cp[j + 1];
-    double djj = 0.0;
-    if (end > p && ri[end - 1] == j) {
-      end--;
-      djj = v[end];
-    }
-    double xj[GDR_SYMV_MULTI], s[GDR_SYMV_MULTI];
-    for (int c = 0; c < k; c++) {
-      xj[c] = x[(size_t)c * nn + (size_t)j];
-      s[c] = 0.0;
-    }
-    for (; p < end; p++) {
-      const size_t i = (size_t)ri[p];
-      const double vp = v[p];
-      for (int c = 0; c < k; c++) {
-        y[(size_t)c * nn + i] += vp * xj[c];
-        s[c] += vp * x[(size_t)c * nn + i];
-      }
-    }
-    for (int c = 0; c < k; c++) {
-      y[(size_t)c * nn + (size_t)j] += s[c] + djj * xj[c];
-    }
-  }
-}
-
-void gdr_csc_symv_multi(const gdr_csc *a, int k, const double *x, double *y)
-{
-  const size_t nn = (size_t)a->n;
-  for (int c0 = 0; c0 < k; c0 += GDR_SYMV_MULTI) {
-    int kc = k - c0 < GDR_SYMV_MULTI ? k - c0 : GDR_SYMV_MULTI;
-    if (!a->symmetric_upper || kc == 1) {
-      for (int c = c0; c < c0 + kc; c++) {
-        gdr_csc_symv(a, x + (size_t)c * nn, y + (size_t)c * nn);
-      }
-    } else {
-      symv_cols(a, kc, x + (size_t)c0 * nn, y + (size_t)c0 * nn);
-    }
-  }
-}
-
 int gdr_csc_copy_nonzero(const gdr_csc *a, gdr_csc **out)
 {
   *out = NULL;

@@ -1,5 +1,5 @@
-/* test_sparse.c — triplet assembly, compression with duplicate summation, symv (one vector and
- * several in one pass), pattern sums, zero-free copies.
+/* test_sparse.c — triplet assembly, compression with duplicate summation, symv, pattern sums,
+ * zero-free copies.
  * Dense references are built alongside; one timing test checks FE-size assembly speed. */
 #include <math.h>
 #include <stdio.h>
@@ -251,72 +251,6 @@ START_TEST(test_symv_diagonal_and_nonzero_copy)
 }
 END_TEST
 
-/* The product with k vectors in one pass equals k single products bit for bit, for block
- * widths across the pass width of 8 (1, 3, 8, 9, 19), on columns with and without a stored
- * diagonal and empty ones, and matches the dense symmetric product; a matrix not marked
- * symmetric takes the single products (its stored triangle as a general matrix). */
-START_TEST(test_symv_multi)
-{
-  const int n = 41;
-  gdr_triplets *t = NULL;
-  ck_assert_int_eq(gdr_triplets_create(n, 16, &t), 0);
-  double *d = calloc((size_t)n * n, sizeof *d);
-  for (int k = 0; k < 400; k++) {
-    int i = (int)(urand() * n), j = (int)(urand() * n);
-    if (i == j && i % 3 == 0) {
-      continue; /* every third column without a stored diagonal */
-    }
-    if (i == 7 || j == 7) {
-      continue; /* an empty row and column */
-    }
-    double v = urand() - 0.5;
-    ck_assert_int_eq(gdr_triplets_add(t, i, j, v), 0);
-    int r = i < j ? i : j, c = i < j ? j : i;
-    d[(size_t)c * n + r] += v;
-  }
-  gdr_csc *a = NULL;
-  ck_assert_int_eq(gdr_csc_from_triplets(t, &a), 0);
-  const int widths[] = {1, 3, 8, 9, 19};
-  double *x = malloc(sizeof(double) * (size_t)n * 19);
-  double *y = malloc(sizeof(double) * (size_t)n * 19);
-  double *y1 = malloc(sizeof(double) * (size_t)n);
-  for (int i = 0; i < n * 19; i++) {
-    x[i] = urand() - 0.5;
-  }
-  for (int sym = 1; sym >= 0; sym--) {
-    a->symmetric_upper = sym;
-    for (int w = 0; w < 5; w++) {
-      const int k = widths[w];
-      for (int i = 0; i < n * k; i++) {
-        y[i] = 1e300; /* overwritten, not accumulated into */
-      }
-      gdr_csc_symv_multi(a, k, x, y);
-      for (int c = 0; c < k; c++) {
-        gdr_csc_symv(a, x + (size_t)c * n, y1);
-        for (int i = 0; i < n; i++) {
-          ck_assert_msg(y[(size_t)c * n + i] == y1[i], "width %d column %d row %d: %.17g vs %.17g",
-                        k, c, i, y[(size_t)c * n + i], y1[i]);
-          if (sym) {
-            double s = 0.0;
-            for (int j = 0; j < n; j++) {
-              int r = i < j ? i : j, cc = i < j ? j : i;
-              s += d[(size_t)cc * n + r] * x[(size_t)c * n + j];
-            }
-            ck_assert_double_eq_tol(y1[i], s, 1e-12);
-          }
-        }
-      }
-    }
-  }
-  free(x);
-  free(y);
-  free(y1);
-  free(d);
-  gdr_csc_destroy(&a);
-  gdr_triplets_destroy(&t);
-}
-END_TEST
-
 static double wall(void)
 {
   struct timespec ts;
@@ -380,7 +314,6 @@ int main(void)
   tcase_add_test(tc, test_errors);
   tcase_add_test(tc, test_add);
   tcase_add_test(tc, test_symv_diagonal_and_nonzero_copy);
-  tcase_add_test(tc, test_symv_multi);
   tcase_add_test(tc, test_assembly_speed);
   suite_add_tcase(s, tc);
   Suite *all[] = {s, NULL};

@@ -439,7 +439,7 @@ static int row_at(const tu_csv *c, double x)
 /* The slow crossing of the S8R girder equals the static S8R shell solution of the same lane load
  * at the same place (1 %, as the S4R girder's does); its midspan deflection (the MIDSPAN set's
  * mean, a global quantity) lies within 3 % of the S4R girder's, the two meshes' discretisation
- * difference (against NX=80, NAROUND=48 S4R: S4R -2.8 %, S8R -0.9 % with the load at midspan). */
+ * difference (against NX=80, NAROUND=48 S4R: S4R -2.8 %, S8R -1.0 % with the load at midspan). */
 START_TEST(test_slow_s8r)
 {
   run_slow();

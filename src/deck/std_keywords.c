@@ -214,9 +214,9 @@ static const gdr_param_spec p_orientation[] = {
 
 static const gdr_param_spec p_shell_controls[] = {
     {"DRILL", GDR_PK_REAL, 0, 0, 1e300, NULL, "-", "1",
-     "drilling penalty factor of S4 / S4R: stiffness alpha G t per area tying the drilling "
-     "rotation to the in-plane rotation of the membrane field (S3 has drilling stiffness of "
-     "its own and does not use it)"},
+     "drilling penalty factor of S4 / S4R and S8R: stiffness alpha G t per area tying the "
+     "drilling rotation to the in-plane rotation of the membrane field (S3 has drilling "
+     "stiffness of its own and does not use it)"},
     {"HOURGLASS", GDR_PK_REAL, 0, 0, 1e300, NULL, "-", "1",
      "scale of the S4R hourglass stiffness (1: the calibrated value)"},
     END};

@@ -10,7 +10,8 @@
 #     process SIGKILL once 3 cases of a study are in DIR.partial/), resumed under mpirun -n 2 and
 #     killed again in the next study, then resumed by girder: the serial run's files, and each
 #     resumed study says how many cases it took (the sweep those its saved envelope covers);
-#  4. --resume refuses the partial results of another deck.
+#  4. --resume refuses the partial results of another deck, and of the same deck under another
+#     eigen-solver setting.
 # Without girder-mpi in BUILD_DIR the serial parts of 3 and 4 run.
 # Usage: tools/check_studies_mpi.sh BUILD_DIR   (run by the test suite)
 set -euo pipefail
@@ -93,3 +94,13 @@ set -e
 [ "$st" -eq 1 ] && grep -q "holds the partial results of another deck" "$tmp/other.log" ||
   { cat "$tmp/other.log"; fail "another deck's partial results: exit $st"; }
 echo "ok: --resume refused another deck's partial results"
+
+# and the same deck's under another eigen-solver setting (its modes differ in the last digits)
+set +e
+GIRDER_TEST_STOP_AFTER=2 "$build/girder" run "$deck" -o "$tmp/arp" >/dev/null 2>&1
+GIRDER_EIGEN=arpack "$build/girder" run "$deck" -o "$tmp/arp" --resume >"$tmp/arp.log" 2>&1
+st=$?
+set -e
+[ "$st" -eq 1 ] && grep -q "under another --ordering or GIRDER_EIGEN" "$tmp/arp.log" ||
+  { cat "$tmp/arp.log"; fail "partial results under another eigen setting: exit $st"; }
+echo "ok: --resume refused the partial results of the same deck under another GIRDER_EIGEN"

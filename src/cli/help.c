@@ -43,6 +43,7 @@ void gdr_cli_usage(FILE *o)
           "  --resume        a study (*PASSAGE SWEEP, *TRAFFIC) that was stopped takes the cases\n"
           "                  it finished from DIR.partial/ and runs the others: the files are\n"
           "                  an uninterrupted run's; refused when DIR.partial/ is another deck's\n"
+          "                  or was made under another --ordering or GIRDER_EIGEN* setting\n"
           "  --quiet         print nothing but warnings and errors\n"
           "  --trace         on an error, print every entry of the error chain with the\n"
           "                  function, source file and line that recorded it\n"

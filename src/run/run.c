@@ -224,8 +224,11 @@ static void slepc_or_studies(gdr_input **in, const gdr_solve_opts *so)
   }
 }
 
-/* The digest of a deck: SHA-256 over each of its files' path and SHA-256, in the order read. */
-static int deck_digest(const gdr_deck *deck, char hex[65])
+/* The digest of a run's results: SHA-256 over each of the deck's files' path and SHA-256, in
+ * the order read, and over the command line's and environment's settings that change results
+ * (the ordering, the GIRDER_EIGEN* overrides; their defaults add nothing, so that a plain run's
+ * digest is the deck's alone): a study resumed under other settings would mix two runs' cases. */
+static int deck_digest(const gdr_deck *deck, const gdr_solve_opts *so, char hex[65])
 {
   gdr_sha256 s;
   gdr_sha256_init(&s);
@@ -236,6 +239,15 @@ static int deck_digest(const gdr_deck *deck, char hex[65])
               "cannot read %s for its digest", deck->files[i]);
     gdr_sha256_update(&s, deck->files[i], strlen(deck->files[i]) + 1);
     gdr_sha256_update(&s, h, 64);
+  }
+  const gdr_solve_opts def = gdr_solve_opts_default();
+  if (so->factor.ordering != def.factor.ordering || so->eigen_method != def.eigen_method ||
+      so->eigen_block || so->eigen_nblocks || so->eigen_chunk) {
+    char set[160];
+    int n = snprintf(set, sizeof set, "ordering %d eigen %d block %d nblocks %d chunk %d",
+                     so->factor.ordering, so->eigen_method, so->eigen_block, so->eigen_nblocks,
+                     so->eigen_chunk);
+    gdr_sha256_update(&s, set, (size_t)n + 1);
   }
   unsigned char d[32];
   gdr_sha256_final(&s, d);
@@ -249,7 +261,7 @@ static int deck_digest(const gdr_deck *deck, char hex[65])
 static int partial_prepare(const gdr_input *in, const char *partial, gdr_run_opts *opts)
 {
   opts->solve.partial = partial;
-  GDR_CALL(deck_digest(in->deck, opts->solve.deck_sha256));
+  GDR_CALL(deck_digest(in->deck, &opts->solve, opts->solve.deck_sha256));
   struct stat st;
   const int there = stat(partial, &st) == 0;
   if (!opts->solve.resume) {
@@ -271,9 +283,10 @@ static int partial_prepare(const gdr_input *in, const char *partial, gdr_run_opt
   fclose(f);
   got[strcspn(got, "\n")] = '\0';
   GDR_CHECK(ok && strcmp(got, opts->solve.deck_sha256) == 0, GDR_ERR_ARG,
-            "--resume: %s/ holds the partial results of another deck (its digest %s, this "
-            "deck's %s): run without --resume to start again", partial, ok ? got : "unreadable",
-            opts->solve.deck_sha256);
+            "--resume: %s/ holds the partial results of another deck, or of this deck under "
+            "another --ordering or GIRDER_EIGEN* setting (its digest %s, this run's %s): run "
+            "without --resume to start again, or with the settings of the run before",
+            partial, ok ? got : "unreadable", opts->solve.deck_sha256);
   if (opts->log) {
     fprintf(opts->log, "  --resume: the partial results in %s/ are this deck's\n", partial);
   }

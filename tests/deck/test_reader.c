@@ -1406,8 +1406,9 @@ START_TEST(test_element_continuation)
     free(cont);
   }
   /* a continuation split anywhere; a comma after an element's last node continues nothing */
-  gdr_model *m = read_ok("cont-split.inp", variant(14, "11, 1,\n** two more\n2, 5,\n4,", NULL),
-                         NULL);
+  char *split = variant(14, "11, 1,\n** two more\n2, 5,\n4,", NULL);
+  gdr_model *m = read_ok("cont-split.inp", split, NULL);
+  free(split);
   ck_assert_int_eq(m->nelems, 4);
   ck_assert_int_eq(m->elems[0].src_line, 14);
   ck_assert_int_eq(m->nodes[m->elems[0].node[3]].id, 4);

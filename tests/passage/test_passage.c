@@ -32,6 +32,7 @@
 #define STATIC_DECK "input/verification/passage-static.inp"
 #define MODES_DECK "input/verification/passage-modes.inp"
 #define COUPLING_DECK "input/verification/passage-coupling.inp"
+#define COUPLING_S8R_DECK "input/verification/passage-coupling-s8r.inp"
 #define BEAM_BOX_DECK "input/verification/passage-beam-box.inp"
 #define TWOSPAN_DECK "input/verification/passage-twospan.inp"
 #define TWOSPAN_S3_DECK "input/verification/passage-twospan-s3.inp"
@@ -877,6 +878,32 @@ START_TEST(test_coupling)
   ck_assert_msg(m3 < 1e-4 && m4 < 1e-4 && m5 < 1e-4, "VBI vs shell under the wheels: %g %g %g",
                 m3, m4, m5);
   ck_assert_msg(m6 > 0.01, "RESIDUAL=NO matched within %.3f %%", 100 * m6);
+}
+END_TEST
+
+/* The same on the S8R girder (passage-coupling-s8r.inp, the axles on the centre line): the VBI's
+ * deflection under every axle equals the corrected S8R shell deflection at its wheel, the
+ * residual flexibility taken with the serendipity functions at the wheels, and misses it without
+ * the residual; the two couplings' static limits of the midspan section's deflection agree as
+ * their loads do (the beam path's 3 m lane load against a point at the wheel: the S8R slab
+ * resolves the difference, 0.23 %, more than the S4R slab, under 0.1 %). */
+START_TEST(test_coupling_s8r)
+{
+  const char *dir = tu_scratch_dir("passage-coupling-s8r");
+  char args[1024], out[600], *log = NULL;
+  snprintf(out, sizeof out, "%s/out", dir);
+  snprintf(args, sizeof args, "run %s -o %s", COUPLING_S8R_DECK, out);
+  int st = tu_run_girder(args, &log);
+  ck_assert_msg(st == 0, "exit %d:\n%s", st, log);
+  free(log);
+  double wb = summary_value(out, 2, "w_mid_m"), wc = summary_value(out, 3, "w_mid_m");
+  double m3 = wheel_match(out, 3, 0), m4 = wheel_match(out, 4, 0);
+  printf("coupling on S8R, slow centred: midspan w beam %.6g m, shell %.6g m (%+.4f %%); VBI under "
+         "the axles against the shell at the wheels: %.4f %% (RESIDUAL=YES), %.3f %% (NO)\n",
+         wb, wc, 100 * (wc / wb - 1), 100 * m3, 100 * m4);
+  ck_assert_msg(tu_rel(wc, wb) < 5e-3, "w_mid shell vs beam coupling %.4f %%", 100 * tu_rel(wc, wb));
+  ck_assert_msg(m3 < 1e-4, "VBI vs S8R shell under the wheels: %g", m3);
+  ck_assert_msg(m4 > 0.01, "RESIDUAL=NO matched within %.3f %%", 100 * m4);
 }
 END_TEST
 
@@ -2268,6 +2295,7 @@ int main(void)
   tcase_add_test(tc, test_outputs);
   tcase_add_test(tc, test_given_beam);
   tcase_add_test(tc, test_coupling);
+  tcase_add_test(tc, test_coupling_s8r);
   tcase_add_test(tc, test_twospan_slow);
   tcase_add_test(tc, test_twospan_s3_slow);
   tcase_add_test(tc, test_twospan_s8r_slow);

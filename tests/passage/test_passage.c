@@ -886,7 +886,7 @@ END_TEST
  * residual flexibility taken with the serendipity functions at the wheels, and misses it without
  * the residual; the two couplings' static limits of the midspan section's deflection agree as
  * their loads do (the beam path's 3 m lane load against a point at the wheel: the S8R slab
- * resolves the difference, 0.23 %, more than the S4R slab, under 0.1 %). */
+ * resolves the difference, 0.22 %, more than the S4R slab, 0.02 %). */
 START_TEST(test_coupling_s8r)
 {
   const char *dir = tu_scratch_dir("passage-coupling-s8r");

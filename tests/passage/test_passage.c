@@ -889,13 +889,7 @@ END_TEST
  * resolves the difference, 0.22 %, more than the S4R slab, 0.02 %). */
 START_TEST(test_coupling_s8r)
 {
-  const char *dir = tu_scratch_dir("passage-coupling-s8r");
-  char args[1024], out[600], *log = NULL;
-  snprintf(out, sizeof out, "%s/out", dir);
-  snprintf(args, sizeof args, "run %s -o %s", COUPLING_S8R_DECK, out);
-  int st = tu_run_girder(args, &log);
-  ck_assert_msg(st == 0, "exit %d:\n%s", st, log);
-  free(log);
+  const char *out = run_deck("passage-coupling-s8r", COUPLING_S8R_DECK, NULL);
   double wb = summary_value(out, 2, "w_mid_m"), wc = summary_value(out, 3, "w_mid_m");
   double m3 = wheel_match(out, 3, 0), m4 = wheel_match(out, 4, 0);
   printf("coupling on S8R, slow centred: midspan w beam %.6g m, shell %.6g m (%+.4f %%); VBI under "

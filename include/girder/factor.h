@@ -80,6 +80,12 @@ int gdr_factor_solve_threads(const gdr_factor *f, const double *b, double *x, in
  * block of b vectors into chunks of b / 2 so that two cores share a block's solve. */
 int gdr_factor_solve_chunked(const gdr_factor *f, const double *b, double *x, int nrhs, int chunk,
                              int nthreads);
+/* The same as gdr_factor_solve_threads, for right-hand sides that are mostly zero (the loads of
+ * a wheel at each of many positions): the forward solve visits only the supernodes a column's
+ * nonzeros reach, the backward solve is CHOLMOD's. The same solution to rounding (the skipped
+ * supernodes would add exact zeros; the kernels' blocking may differ in the last digits). */
+int gdr_factor_solve_sparse_threads(const gdr_factor *f, const double *b, double *x, int nrhs,
+                                    int nthreads);
 /* Order of the factorised matrix. */
 int gdr_factor_n(const gdr_factor *f);
 

@@ -882,7 +882,7 @@ static int correction_fields(const gdr_model *m, const gdr_step *step, const gdr
   GDR_CHECK_GOTO(rc, done, w->Rd, GDR_ERR_NOMEM, "*PASSAGE: out of memory for %d correction fields",
                  nf);
   GDR_CALL_GOTO(rc, done, fill_loads(w->ll, map->eq, neq, nf, rhs, w->nthreads));
-  GDR_CALL_GOTO(rc, done, gdr_factor_solve_threads(kf, rhs, rhs, nf, w->nthreads));
+  GDR_CALL_GOTO(rc, done, gdr_factor_solve_sparse_threads(kf, rhs, rhs, nf, w->nthreads));
   GDR_CALL_GOTO(rc, done, expand_fields(map, nd, nf, w->Rd));
   GDR_CALL_GOTO(rc, done, subtract_modal_part(modes, w));
 done:

@@ -9,6 +9,7 @@
 #include <stdatomic.h>
 #include <string.h>
 
+#include <cblas.h>
 #include <suitesparse/cholmod.h>
 #ifdef _OPENMP
 #include <omp.h>
@@ -69,6 +70,8 @@ typedef struct solve_slot {
   int started;
   cholmod_common c;
   cholmod_dense *y, *e;
+  double *p, *w; /* the sparse right-hand sides' solve: P b (n x chunk), L21 X1 (maxesize x chunk) */
+  size_t np, nw;
 } solve_slot;
 
 struct gdr_factor_work {
@@ -350,11 +353,11 @@ static size_t block_graph_pass(const gdr_csc *a, const gdr_factor_opts *o,
     }
     for (int j = (int)first[J]; j >= 0 && j < n && o->group[j] == J; j++) {
       for (int p = a->colptr[j]; p < a->colptr[j + 1]; p++) {
-        int I = o->group[a->rowidx[p]];
-        if (I <= J && mark[I] != J) {
-          mark[I] = J;
+        int gI = o->group[a->rowidx[p]];
+        if (gI <= J && mark[gI] != J) {
+          mark[gI] = J;
           if (gi) {
-            gi[cnt] = I;
+            gi[cnt] = gI;
           }
           cnt++;
         }
@@ -698,8 +701,112 @@ typedef struct solve_job {
   int c0, c1;       /* columns of the chunk that failed */
   int status;       /* CHOLMOD status of the first failure, else CHOLMOD_OK */
   int ok;
+  int sparse;       /* right-hand sides mostly zero: sparse_chunk */
   solve_slot *slot; /* this thread's common block and workspace */
 } solve_job;
+
+/* 1 when rows k1 .. k2-1 of the nc columns of Y (leading dimension n) are all zero */
+static int rows_zero(const double *Y, size_t n, size_t k1, size_t k2, int nc)
+{
+  for (int c = 0; c < nc; c++) {
+    const double *y = Y + (size_t)c * n;
+    for (size_t k = k1; k < k2; k++) {
+      if (y[k] != 0.0) {
+        return 0;
+      }
+    }
+  }
+  return 1;
+}
+
+/* L Y = Y in place for the nc columns of Y (leading dimension n) with a supernodal L L' factor,
+ * supernode by supernode as CHOLMOD's own forward solve goes (the diagonal block by dtrsm, the
+ * rows below by dgemm into W and a scatter), but past every supernode whose rows are zero in
+ * every column: a load reaches only the supernodes on its path to the root of the elimination
+ * tree, and on a long bridge under a wheel that is a small part of L. W: L->maxesize x nc. */
+static void lsolve_sparse(const cholmod_factor *L, double *Y, size_t n, int nc, double *W)
+{
+  const SuiteSparse_long *super = L->super, *pi = L->pi, *px = L->px, *ls = L->s;
+  const double *Lx = L->x;
+  for (size_t sn = 0; sn < L->nsuper; sn++) {
+    const size_t k1 = (size_t)super[sn], k2 = (size_t)super[sn + 1];
+    if (rows_zero(Y, n, k1, k2, nc)) {
+      continue;
+    }
+    const int nscol = (int)(k2 - k1), nsrow = (int)(pi[sn + 1] - pi[sn]), nr = nsrow - nscol;
+    const double *Ls = Lx + px[sn];
+    cblas_dtrsm(CblasColMajor, CblasLeft, CblasLower, CblasNoTrans, CblasNonUnit, nscol, nc, 1.0,
+                Ls, nsrow, Y + k1, (int)n);
+    if (nr == 0) {
+      continue;
+    }
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, nr, nc, nscol, 1.0, Ls + nscol, nsrow,
+                Y + k1, (int)n, 0.0, W, nr);
+    const SuiteSparse_long *rows = ls + pi[sn] + nscol;
+    for (int c = 0; c < nc; c++) {
+      double *y = Y + (size_t)c * n;
+      const double *w = W + (size_t)c * (size_t)nr;
+      for (int i = 0; i < nr; i++) {
+        y[rows[i]] -= w[i];
+      }
+    }
+  }
+}
+
+/* The slot's buffers of sparse_chunk for chunks of up to nc columns */
+static int ensure_sparse_work(const cholmod_factor *L, size_t n, int nc, solve_slot *s)
+{
+  size_t np = n * (size_t)nc, nw = L->maxesize * (size_t)nc + 1;
+  if (s->np < np) {
+    free(s->p);
+    s->p = gdr_mem_alloc(np * sizeof *s->p);
+    s->np = s->p ? np : 0;
+  }
+  if (s->nw < nw) {
+    free(s->w);
+    s->w = malloc(nw * sizeof *s->w);
+    s->nw = s->w ? nw : 0;
+  }
+  return s->p && s->w ? 0 : -1;
+}
+
+/* Columns c0 .. c0+nc-1 of x = A^-1 b for right-hand sides that are mostly zero: P b into the
+ * slot's buffer, the forward solve of lsolve_sparse, CHOLMOD's backward solve L' z = y in
+ * place, then x = P' z (x may alias b: the chunk of b is read whole first). 0, or CHOLMOD's
+ * status of the failure. */
+static int sparse_chunk(const solve_job *j, solve_slot *s, int c0, int nc)
+{
+  cholmod_factor *L = j->f->L;
+  const size_t n = (size_t)j->f->n;
+  if (ensure_sparse_work(L, n, j->chunk, s) < 0 ||
+      ensure_solve_work(L, n, nc, &s->y, &s->e, &s->c) < 0) {
+    return CHOLMOD_OUT_OF_MEMORY;
+  }
+  const SuiteSparse_long *perm = L->Perm;
+  for (int c = 0; c < nc; c++) {
+    const double *b = j->b + (size_t)(c0 + c) * n;
+    double *p = s->p + (size_t)c * n;
+    for (size_t k = 0; k < n; k++) {
+      p[k] = b[perm ? (size_t)perm[k] : k];
+    }
+  }
+  lsolve_sparse(L, s->p, n, nc, s->w);
+  cholmod_dense Z, X;
+  wrap_dense(s->p, s->p, n, nc, &Z, &X);
+  cholmod_dense *xp = &X;
+  if (!cholmod_l_solve2(CHOLMOD_Lt, L, &Z, NULL, &xp, NULL, &s->y, &s->e, &s->c) || xp != &X ||
+      s->c.status < 0) {
+    return s->c.status < 0 ? s->c.status : CHOLMOD_INVALID;
+  }
+  for (int c = 0; c < nc; c++) {
+    double *x = j->x + (size_t)(c0 + c) * n;
+    const double *p = s->p + (size_t)c * n;
+    for (size_t k = 0; k < n; k++) {
+      x[perm ? (size_t)perm[k] : k] = p[k];
+    }
+  }
+  return CHOLMOD_OK;
+}
 
 static int solve_worker(void *arg)
 {
@@ -722,6 +829,11 @@ static int solve_worker(void *arg)
     int nc = j->nrhs - c0 < j->chunk ? j->nrhs - c0 : j->chunk;
     j->c0 = c0;
     j->c1 = c0 + nc;
+    if (j->sparse) {
+      j->status = sparse_chunk(j, s, c0, nc);
+      j->ok = j->status == CHOLMOD_OK;
+      continue;
+    }
     cholmod_dense B, X;
     wrap_dense(j->b + (size_t)c0 * n, j->x + (size_t)c0 * n, n, nc, &B, &X);
     cholmod_dense *xp = &X;
@@ -749,8 +861,8 @@ int gdr_factor_solve_threads(const gdr_factor *f, const double *b, double *x, in
   return 0;
 }
 
-int gdr_factor_solve_chunked(const gdr_factor *f, const double *b, double *x, int nrhs, int chunk,
-                             int nthreads)
+static int solve_columns(const gdr_factor *f, const double *b, double *x, int nrhs, int chunk,
+                         int nthreads, int sparse)
 {
   GDR_CHECK(f && b && x, GDR_ERR_ARG, "NULL factor or vector");
   GDR_CHECK(f->ok, GDR_ERR_ARG, "solve with a factor whose last factorisation failed");
@@ -765,13 +877,28 @@ int gdr_factor_solve_chunked(const gdr_factor *f, const double *b, double *x, in
   atomic_int next;
   atomic_init(&next, 0);
   for (int k = 0; k < nt; k++) {
-    job[k] = (solve_job){f, b, x, nrhs, chunk, &next, 0, 0, CHOLMOD_OK, 0, &f->w->slot[k]};
+    job[k] = (solve_job){f, b, x, nrhs, chunk, &next, 0, 0, CHOLMOD_OK, 0, sparse,
+                        &f->w->slot[k]};
   }
   double t0 = gdr_timing_now();
   int rc = gdr_threads_run(nt, solve_worker, job, sizeof job[0]);
   f->w->t_solve += gdr_timing_now() - t0;
   f->w->n_solve_rhs += nrhs;
   GDR_CALL(rc);
+  return 0;
+}
+
+int gdr_factor_solve_chunked(const gdr_factor *f, const double *b, double *x, int nrhs, int chunk,
+                             int nthreads)
+{
+  GDR_CALL(solve_columns(f, b, x, nrhs, chunk, nthreads, 0));
+  return 0;
+}
+
+int gdr_factor_solve_sparse_threads(const gdr_factor *f, const double *b, double *x, int nrhs,
+                                    int nthreads)
+{
+  GDR_CALL(solve_columns(f, b, x, nrhs, GDR_SOLVE_CHUNK, nthreads, 1));
   return 0;
 }
 
@@ -828,6 +955,8 @@ void gdr_factor_destroy(gdr_factor **pf)
         cholmod_l_free_dense(&s->y, &s->c);
         cholmod_l_free_dense(&s->e, &s->c);
         cholmod_l_finish(&s->c);
+        free(s->p);
+        free(s->w);
       }
     }
     free(f->w);

@@ -489,6 +489,60 @@ START_TEST(test_timing_laplacian)
 }
 END_TEST
 
+/* Right-hand sides that are mostly zero (a unit load at one or two entries per column, some
+ * columns zero, one dense): the forward solve that skips the supernodes no load reaches gives
+ * the solutions of the full solve, on 1 to 3 threads and in place */
+START_TEST(test_solve_sparse_rhs)
+{
+  gdr_csc *a = laplacian2d(60);
+  gdr_factor *f = NULL;
+  ck_assert_int_eq(gdr_factor_create(a, NULL, &f, NULL), 0);
+  int n = a->n, nrhs = 150;
+  size_t sz = (size_t)n * (size_t)nrhs;
+  double *b = calloc(sz, sizeof *b), *x1 = malloc(sz * sizeof *x1), *x2 = malloc(sz * sizeof *x2);
+  for (int c = 0; c < nrhs; c++) {
+    double *bc = b + (size_t)c * (size_t)n;
+    if (c % 7 == 3) {
+      continue; /* a zero column: a zero solution */
+    }
+    if (c == 100) {
+      for (int i = 0; i < n; i++) {
+        bc[i] = urand() - 0.5;
+      }
+      continue;
+    }
+    bc[(int)(urand() * n) % n] = 1.0;
+    if (c % 2 == 0) {
+      bc[(c * 37) % n] -= 0.5;
+    }
+  }
+  ck_assert_int_eq(gdr_factor_solve(f, b, x1, nrhs), 0);
+  for (int nt = 1; nt <= 3; nt++) {
+    ck_assert_int_eq(gdr_factor_solve_sparse_threads(f, b, x2, nrhs, nt), 0);
+    double d = 0.0, m = 0.0;
+    for (size_t i = 0; i < sz; i++) {
+      d = fmax(d, fabs(x2[i] - x1[i]));
+      m = fmax(m, fabs(x1[i]));
+    }
+    ck_assert_double_gt(m, 0.0);
+    ck_assert_double_le(d, 1e-13 * m);
+    for (int i = 0; i < n; i++) {
+      ck_assert(x2[(size_t)3 * (size_t)n + (size_t)i] == 0.0);
+    }
+  }
+  memcpy(x2, b, sz * sizeof *x2);
+  ck_assert_int_eq(gdr_factor_solve_sparse_threads(f, x2, x2, nrhs, 2), 0);
+  ck_assert_double_lt(residual(a, x2, b, nrhs), 1e-14);
+  ck_assert_int_eq(gdr_factor_solve_sparse_threads(f, b, x2, 0, 2), GDR_ERR_ARG);
+  gdr_error_clear();
+  free(b);
+  free(x1);
+  free(x2);
+  gdr_factor_destroy(&f);
+  gdr_csc_destroy(&a);
+}
+END_TEST
+
 /* Many right-hand sides on several threads (chunks of 64 columns each): the same solutions as
  * one solve, also in place, and a bad factor is refused */
 START_TEST(test_solve_threads)
@@ -543,6 +597,7 @@ int main(void)
   tcase_add_test(tc, test_update);
   tcase_add_test(tc, test_timing_laplacian);
   tcase_add_test(tc, test_solve_threads);
+  tcase_add_test(tc, test_solve_sparse_rhs);
   suite_add_tcase(s, tc);
   Suite *all[] = {s, NULL};
   return tu_run_suites(all);

@@ -86,6 +86,14 @@ int gdr_factor_solve_chunked(const gdr_factor *f, const double *b, double *x, in
  * supernodes would add exact zeros; the kernels' blocking may differ in the last digits). */
 int gdr_factor_solve_sparse_threads(const gdr_factor *f, const double *b, double *x, int nrhs,
                                     int nthreads);
+/* The same as gdr_factor_solve (one sweep through L for all columns), with the elimination tree
+ * split into two parts solved at the same time on up to nthreads threads, each reading its own
+ * part of L (supersolve.c): a solve bound by memory bandwidth, as one of a few vectors is, runs
+ * up to twice as fast on two cores. The split depends on the factor alone: the same digits on
+ * any number of threads (not those of gdr_factor_solve: the sums go in another order). Not
+ * thread-safe on one factor. */
+int gdr_factor_solve_split(const gdr_factor *f, const double *b, double *x, int nrhs,
+                           int nthreads);
 /* Order of the factorised matrix. */
 int gdr_factor_n(const gdr_factor *f);
 

@@ -98,7 +98,7 @@ static int blk_op(blk_lanczos *L, const double *b, double *x, int nrhs)
 {
   double ts = gdr_timing_now();
   if (L->chunk >= nrhs) {
-    GDR_CALL(gdr_factor_solve(L->F, b, x, nrhs));
+    GDR_CALL(gdr_factor_solve_split(L->F, b, x, nrhs, L->nthreads));
     L->st->n_solve_calls++;
   } else {
     GDR_CALL(gdr_factor_solve_chunked(L->F, b, x, nrhs, L->chunk, L->nthreads));

@@ -19,6 +19,7 @@
 #include "girder/memory.h"
 #include "girder/threads.h"
 #include "girder/timing.h"
+#include "supersolve.h"
 
 /* Default pivot-ratio threshold. A mechanism (rigid-body motion, unrestrained DOF) leaves a pivot
  * that is pure rounding residue: d_j / A_jj ~ 1e-13 .. 1e-16 in double precision. A legitimate
@@ -81,6 +82,9 @@ struct gdr_factor_work {
   double t_solve;
   long n_solve_rhs;
   solve_slot slot[GDR_THREADS_MAX]; /* per thread of gdr_factor_solve_chunked */
+  gdr_ss_plan *plan; /* gdr_factor_solve_split's tree split, made at its first call */
+  double *pb;        /* its permuted block (n x npb / n) */
+  size_t npb;
 };
 
 struct gdr_factor {
@@ -686,6 +690,68 @@ int gdr_factor_solve(const gdr_factor *f, const double *b, double *x, int nrhs)
   return 0;
 }
 
+/* The arrays of a supernodal L L' factor, for supersolve.c */
+static void ss_view(const cholmod_factor *L, gdr_ss_factor *v)
+{
+  *v = (gdr_ss_factor){L->n,           L->nsuper, L->maxesize, L->super, L->pi, L->px,
+                       L->s,           L->x};
+}
+
+/* The split plan and the permuted block of gdr_factor_solve_split for nrhs columns */
+static int ensure_split_work(const gdr_factor *f, const gdr_ss_factor *v, int nrhs)
+{
+  struct gdr_factor_work *w = f->w;
+  if (!w->plan) {
+    GDR_CALL(gdr_ss_plan_create(v, &w->plan));
+  }
+  GDR_CALL(gdr_ss_plan_reserve(w->plan, nrhs, v->maxesize));
+  size_t np = v->n * (size_t)nrhs;
+  if (w->npb < np) {
+    free(w->pb);
+    w->pb = gdr_mem_alloc(np * sizeof *w->pb);
+    w->npb = w->pb ? np : 0;
+    GDR_CHECK(w->pb, GDR_ERR_NOMEM, "out of memory for a solve of %d right-hand sides", nrhs);
+  }
+  return 0;
+}
+
+int gdr_factor_solve_split(const gdr_factor *f, const double *b, double *x, int nrhs, int nthreads)
+{
+  GDR_CHECK(f && b && x, GDR_ERR_ARG, "NULL factor or vector");
+  GDR_CHECK(f->ok, GDR_ERR_ARG, "solve with a factor whose last factorisation failed");
+  GDR_CHECK(nrhs >= 1, GDR_ERR_ARG, "nrhs must be >= 1, got %d", nrhs);
+  const cholmod_factor *L = f->L;
+  if (!L->is_super || !L->is_ll || L->xtype != CHOLMOD_REAL) {
+    GDR_CALL(gdr_factor_solve(f, b, x, nrhs));
+    return 0;
+  }
+  gdr_ss_factor v;
+  ss_view(L, &v);
+  GDR_CALL(ensure_split_work(f, &v, nrhs));
+  struct gdr_factor_work *w = f->w;
+  const size_t n = v.n;
+  const SuiteSparse_long *perm = L->Perm;
+  double t0 = gdr_timing_now();
+  for (int c = 0; c < nrhs; c++) {
+    const double *bc = b + (size_t)c * n;
+    double *p = w->pb + (size_t)c * n;
+    for (size_t k = 0; k < n; k++) {
+      p[k] = bc[perm ? (size_t)perm[k] : k];
+    }
+  }
+  GDR_CALL(gdr_ss_solve(&v, w->plan, w->pb, nrhs, nthreads));
+  for (int c = 0; c < nrhs; c++) {
+    double *xc = x + (size_t)c * n;
+    const double *p = w->pb + (size_t)c * n;
+    for (size_t k = 0; k < n; k++) {
+      xc[perm ? (size_t)perm[k] : k] = p[k];
+    }
+  }
+  w->t_solve += gdr_timing_now() - t0;
+  w->n_solve_rhs += nrhs;
+  return 0;
+}
+
 /* One thread of gdr_factor_solve_chunked. The columns go in chunks of `chunk` counted from
  * column 0 and handed out one at a time, so that every column is solved in the same chunk with
  * the same neighbours whatever the number of threads: the BLAS kernels under CHOLMOD take other
@@ -704,54 +770,6 @@ typedef struct solve_job {
   int sparse;       /* right-hand sides mostly zero: sparse_chunk */
   solve_slot *slot; /* this thread's common block and workspace */
 } solve_job;
-
-/* 1 when rows k1 .. k2-1 of the nc columns of Y (leading dimension n) are all zero */
-static int rows_zero(const double *Y, size_t n, size_t k1, size_t k2, int nc)
-{
-  for (int c = 0; c < nc; c++) {
-    const double *y = Y + (size_t)c * n;
-    for (size_t k = k1; k < k2; k++) {
-      if (y[k] != 0.0) {
-        return 0;
-      }
-    }
-  }
-  return 1;
-}
-
-/* L Y = Y in place for the nc columns of Y (leading dimension n) with a supernodal L L' factor,
- * supernode by supernode as CHOLMOD's own forward solve goes (the diagonal block by dtrsm, the
- * rows below by dgemm into W and a scatter), but past every supernode whose rows are zero in
- * every column: a load reaches only the supernodes on its path to the root of the elimination
- * tree, and on a long bridge under a wheel that is a small part of L. W: L->maxesize x nc. */
-static void lsolve_sparse(const cholmod_factor *L, double *Y, size_t n, int nc, double *W)
-{
-  const SuiteSparse_long *super = L->super, *pi = L->pi, *px = L->px, *ls = L->s;
-  const double *Lx = L->x;
-  for (size_t sn = 0; sn < L->nsuper; sn++) {
-    const size_t k1 = (size_t)super[sn], k2 = (size_t)super[sn + 1];
-    if (rows_zero(Y, n, k1, k2, nc)) {
-      continue;
-    }
-    const int nscol = (int)(k2 - k1), nsrow = (int)(pi[sn + 1] - pi[sn]), nr = nsrow - nscol;
-    const double *Ls = Lx + px[sn];
-    cblas_dtrsm(CblasColMajor, CblasLeft, CblasLower, CblasNoTrans, CblasNonUnit, nscol, nc, 1.0,
-                Ls, nsrow, Y + k1, (int)n);
-    if (nr == 0) {
-      continue;
-    }
-    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, nr, nc, nscol, 1.0, Ls + nscol, nsrow,
-                Y + k1, (int)n, 0.0, W, nr);
-    const SuiteSparse_long *rows = ls + pi[sn] + nscol;
-    for (int c = 0; c < nc; c++) {
-      double *y = Y + (size_t)c * n;
-      const double *w = W + (size_t)c * (size_t)nr;
-      for (int i = 0; i < nr; i++) {
-        y[rows[i]] -= w[i];
-      }
-    }
-  }
-}
 
 /* The slot's buffers of sparse_chunk for chunks of up to nc columns */
 static int ensure_sparse_work(const cholmod_factor *L, size_t n, int nc, solve_slot *s)
@@ -790,7 +808,9 @@ static int sparse_chunk(const solve_job *j, solve_slot *s, int c0, int nc)
       p[k] = b[perm ? (size_t)perm[k] : k];
     }
   }
-  lsolve_sparse(L, s->p, n, nc, s->w);
+  gdr_ss_factor v;
+  ss_view(L, &v);
+  gdr_ss_lsolve_sparse(&v, s->p, nc, s->w);
   cholmod_dense Z, X;
   wrap_dense(s->p, s->p, n, nc, &Z, &X);
   cholmod_dense *xp = &X;
@@ -959,6 +979,8 @@ void gdr_factor_destroy(gdr_factor **pf)
         free(s->w);
       }
     }
+    gdr_ss_plan_destroy(&f->w->plan);
+    free(f->w->pb);
     free(f->w);
   }
   free(f->ap);

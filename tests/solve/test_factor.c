@@ -52,24 +52,30 @@ static gdr_csc *random_spd(int n, int per_col, double margin)
 }
 
 /* 2-D 5-point Laplacian on an m x m grid (Dirichlet), SPD. */
-static gdr_csc *laplacian2d(int m)
+/* 5-point Laplacian on an mx x my grid */
+static gdr_csc *laplacian_strip(int mx, int my)
 {
-  int n = m * m;
+  int n = mx * my;
   gdr_triplets *t = NULL;
   ck_assert_int_eq(gdr_triplets_create(n, (size_t)n * 3, &t), 0);
-  for (int y = 0; y < m; y++) {
-    for (int x = 0; x < m; x++) {
-      int k = y * m + x;
+  for (int y = 0; y < my; y++) {
+    for (int x = 0; x < mx; x++) {
+      int k = y * mx + x;
       ck_assert_int_eq(gdr_triplets_add(t, k, k, 4.0), 0);
-      if (x + 1 < m) {
+      if (x + 1 < mx) {
         ck_assert_int_eq(gdr_triplets_add(t, k, k + 1, -1.0), 0);
       }
-      if (y + 1 < m) {
-        ck_assert_int_eq(gdr_triplets_add(t, k, k + m, -1.0), 0);
+      if (y + 1 < my) {
+        ck_assert_int_eq(gdr_triplets_add(t, k, k + mx, -1.0), 0);
       }
     }
   }
   return from_triplets(t);
+}
+
+static gdr_csc *laplacian2d(int m)
+{
+  return laplacian_strip(m, m);
 }
 
 static double *to_dense(const gdr_csc *a)
@@ -489,6 +495,63 @@ START_TEST(test_timing_laplacian)
 }
 END_TEST
 
+/* largest |x2 - x1| over sz entries, and the largest |x1| into *m */
+static double max_diff(const double *x1, const double *x2, size_t sz, double *m)
+{
+  double d = 0.0;
+  *m = 0.0;
+  for (size_t i = 0; i < sz; i++) {
+    d = fmax(d, fabs(x2[i] - x1[i]));
+    *m = fmax(*m, fabs(x1[i]));
+  }
+  return d;
+}
+
+/* The solve with the elimination tree split in two parts: the solutions of CHOLMOD's solve on
+ * 1 to 3 threads, the same digits on any number of them, in place, on a 2-D grid (nested
+ * dissection's halves) and on a long strip (the shape of a bridge) */
+START_TEST(test_solve_split)
+{
+  for (int shape = 0; shape < 2; shape++) {
+    gdr_csc *a = shape == 0 ? laplacian2d(60) : laplacian_strip(400, 12);
+    gdr_factor_opts o = gdr_factor_opts_default();
+    o.ordering = GDR_ORDER_METIS;
+    gdr_factor *f = NULL;
+    ck_assert_int_eq(gdr_factor_create(a, &o, &f, NULL), 0);
+    int n = a->n, nrhs = 8;
+    size_t sz = (size_t)n * (size_t)nrhs;
+    double *b = malloc(sz * sizeof *b), *x1 = malloc(sz * sizeof *x1);
+    double *x2 = malloc(sz * sizeof *x2), *x3 = malloc(sz * sizeof *x3);
+    for (size_t i = 0; i < sz; i++) {
+      b[i] = urand() - 0.5;
+    }
+    ck_assert_int_eq(gdr_factor_solve(f, b, x1, nrhs), 0);
+    ck_assert_int_eq(gdr_factor_solve_split(f, b, x3, nrhs, 1), 0);
+    for (int nt = 1; nt <= 3; nt++) {
+      ck_assert_int_eq(gdr_factor_solve_split(f, b, x2, nrhs, nt), 0);
+      double m, d = max_diff(x1, x2, sz, &m);
+      ck_assert_double_gt(m, 0.0);
+      ck_assert_double_le(d, 1e-13 * m);
+      ck_assert(memcmp(x2, x3, sz * sizeof *x2) == 0);
+    }
+    ck_assert_int_eq(gdr_factor_solve_split(f, b, x2, 3, 2), 0); /* fewer columns */
+    double m3, d3 = max_diff(x1, x2, (size_t)n * 3, &m3);
+    ck_assert_double_le(d3, 1e-13 * m3);
+    memcpy(x2, b, sz * sizeof *x2);
+    ck_assert_int_eq(gdr_factor_solve_split(f, x2, x2, nrhs, 2), 0);
+    ck_assert_double_lt(residual(a, x2, b, nrhs), 1e-14);
+    ck_assert_int_eq(gdr_factor_solve_split(f, b, x2, 0, 2), GDR_ERR_ARG);
+    gdr_error_clear();
+    free(b);
+    free(x1);
+    free(x2);
+    free(x3);
+    gdr_factor_destroy(&f);
+    gdr_csc_destroy(&a);
+  }
+}
+END_TEST
+
 /* Right-hand sides that are mostly zero (a unit load at one or two entries per column, some
  * columns zero, one dense): the forward solve that skips the supernodes no load reaches gives
  * the solutions of the full solve, on 1 to 3 threads and in place */
@@ -519,11 +582,7 @@ START_TEST(test_solve_sparse_rhs)
   ck_assert_int_eq(gdr_factor_solve(f, b, x1, nrhs), 0);
   for (int nt = 1; nt <= 3; nt++) {
     ck_assert_int_eq(gdr_factor_solve_sparse_threads(f, b, x2, nrhs, nt), 0);
-    double d = 0.0, m = 0.0;
-    for (size_t i = 0; i < sz; i++) {
-      d = fmax(d, fabs(x2[i] - x1[i]));
-      m = fmax(m, fabs(x1[i]));
-    }
+    double m, d = max_diff(x1, x2, sz, &m);
     ck_assert_double_gt(m, 0.0);
     ck_assert_double_le(d, 1e-13 * m);
     for (int i = 0; i < n; i++) {
@@ -559,11 +618,7 @@ START_TEST(test_solve_threads)
   ck_assert_int_eq(gdr_factor_solve(f, b, x1, nrhs), 0);
   for (int nt = 1; nt <= 3; nt++) {
     ck_assert_int_eq(gdr_factor_solve_threads(f, b, x2, nrhs, nt), 0);
-    double d = 0.0, m = 0.0;
-    for (size_t i = 0; i < sz; i++) {
-      d = fmax(d, fabs(x2[i] - x1[i]));
-      m = fmax(m, fabs(x1[i]));
-    }
+    double m, d = max_diff(x1, x2, sz, &m);
     ck_assert_double_le(d, 1e-13 * m);
   }
   memcpy(x2, b, sz * sizeof *x2);
@@ -598,6 +653,7 @@ int main(void)
   tcase_add_test(tc, test_timing_laplacian);
   tcase_add_test(tc, test_solve_threads);
   tcase_add_test(tc, test_solve_sparse_rhs);
+  tcase_add_test(tc, test_solve_split);
   suite_add_tcase(s, tc);
   Suite *all[] = {s, NULL};
   return tu_run_suites(all);

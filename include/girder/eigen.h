@@ -156,6 +156,12 @@ int gdr_eigen_solve(const gdr_csc *K, const gdr_csc *M, const gdr_eigen_opts *op
 
 void gdr_eigen_result_destroy(gdr_eigen_result **r);
 
+/* The sign of a mode (n entries in equation order, in place): its projection on a fixed
+ * generic vector of positive weights made positive, so that a mode comes out with the same sign
+ * from every solver and thread count (a sign is otherwise whatever the rounding of the
+ * iteration left). Every solver's modes pass through it. */
+void gdr_eigen_orient(double *z, int n);
+
 /* Natural frequency sqrt(lambda) / 2 pi [Hz] of an eigenvalue [rad^2/s^2] (0 for lambda <= 0). */
 double gdr_eigen_freq_hz(double lambda);
 

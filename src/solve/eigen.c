@@ -354,8 +354,22 @@ done:
   return rc;
 }
 
+void gdr_eigen_orient(double *z, int n)
+{
+  unsigned long long s = 0x9E3779B97F4A7C15ULL;
+  double d = 0.0;
+  for (int i = 0; i < n; i++) {
+    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+    d += z[i] * (0.5 + (double)(s >> 11) / 9007199254740992.0);
+  }
+  for (int i = 0; i < n && d < 0.0; i++) {
+    z[i] = -z[i];
+  }
+}
+
 /* Rayleigh quotients (adding sigma M to K rounds away small eigenvalues), M-normalisation,
- * residuals, ascending order; phi (n x nev) in place. [out] the largest residual. */
+ * residuals, signs (gdr_eigen_orient), ascending order; phi (n x nev) in place. [out] the
+ * largest residual. */
 static int postprocess(const gdr_csc *K, const gdr_csc *Mz, int nev, double *phi, double *lambda,
                        double *residual, double *kz, double *mz, long *n_mx, double *worst)
 {
@@ -392,6 +406,7 @@ static int postprocess(const gdr_csc *K, const gdr_csc *Mz, int nev, double *phi
     }
     lambda[k] = lam;
     residual[k] = den > 0.0 ? rn / den : rn;
+    gdr_eigen_orient(z, n);
     if (!(residual[k] <= *worst)) {
       *worst = residual[k]; /* NaN propagates as the worst */
     }

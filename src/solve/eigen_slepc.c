@@ -648,8 +648,8 @@ typedef struct slp_result {
   gdr_eigen_stats *st;
 } slp_result;
 
-/* Pair i: Rayleigh quotient, M-normalisation and residual as on the serial path (eigen.h), the
- * vector gathered on rank 0 into column i of R->phi. */
+/* Pair i: Rayleigh quotient, M-normalisation, residual and sign as on the serial path
+ * (eigen.h), the vector gathered on rank 0 into column i of R->phi. */
 static int collect_pair(EPS eps, Mat K, Mat M, int i, double kscale, Vec x, Vec kx, Vec mx,
                         VecScatter sc, Vec x0, int N, slp_result *R)
 {
@@ -684,6 +684,7 @@ static int collect_pair(EPS eps, Mat K, Mat M, int i, double kscale, Vec x, Vec 
     for (int r = 0; r < N; r++) {
       ph[R->perm[r]] = a[r];
     }
+    gdr_eigen_orient(ph, N);
     SLP_PETSC(VecRestoreArrayRead(x0, &a));
     R->lambda[i] = lam;
     R->residual[i] = den > 0.0 ? rn / den : rn;

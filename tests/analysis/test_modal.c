@@ -713,10 +713,10 @@ START_TEST(test_assembly_translated_copies)
 END_TEST
 
 /* box40's 20 modes by the blocked Lanczos (the default) and by ARPACK on the same equations:
- * the same frequencies to 1e-9 relative and, up to sign, the same shapes to 1e-9 of their
- * largest translation (measured: 1.2e-12 and 6.6e-12; both paths stop at 1e-10 Ritz accuracy,
- * and the closest pair, 24.80 / 24.82 Hz, is 1.4e-3 apart), every residual within 1e-9. The
- * default path must be the blocked one, without its fallback. */
+ * the same frequencies to 1e-9 relative and the same shapes, sign included (gdr_eigen_orient),
+ * to 1e-9 of their largest translation (measured: 1.2e-12 and 6.6e-12; both paths stop at
+ * 1e-10 Ritz accuracy, and the closest pair, 24.80 / 24.82 Hz, is 1.4e-3 apart), every residual
+ * within 1e-9. The default path must be the blocked one, without its fallback. */
 START_TEST(test_block_vs_arpack)
 {
   gdr_input *in = NULL;
@@ -738,13 +738,10 @@ START_TEST(test_block_vs_arpack)
   double dfmax = 0.0, dpmax = 0.0;
   for (int k = 0; k < 20; k++) {
     const double *a = r[1]->phi + (size_t)k * nd, *b = r[0]->phi + (size_t)k * nd;
-    double ab = 0.0, amax = 0.0, d = 0.0;
+    double amax = 0.0, d = 0.0;
     for (size_t i = 0; i < nd; i++) {
-      ab += a[i] * b[i];
       amax = fmax(amax, fabs(a[i]));
-    }
-    for (size_t i = 0; i < nd; i++) {
-      d = fmax(d, fabs(a[i] - (ab < 0.0 ? -b[i] : b[i])));
+      d = fmax(d, fabs(a[i] - b[i]));
     }
     dfmax = fmax(dfmax, tu_rel(r[0]->mode[k].freq_hz, r[1]->mode[k].freq_hz));
     dpmax = fmax(dpmax, d / amax);

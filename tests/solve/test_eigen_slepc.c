@@ -117,6 +117,11 @@ static void compare(int f)
     const gdr_modal_mode *a = &ra->mode[k], *s = &rs->mode[k];
     df = fmax(df, tu_rel(s->freq_hz, a->freq_hz));
     mmin = fmin(mmin, mac(ra->phi + (size_t)k * nd, rs->phi + (size_t)k * nd, nd));
+    double ab = 0.0; /* one sign for every solver's modes (gdr_eigen_orient) */
+    for (size_t i = 0; i < nd; i++) {
+      ab += ra->phi[(size_t)k * nd + i] * rs->phi[(size_t)k * nd + i];
+    }
+    ck_assert_msg(ab > 0.0, "mode %d: SLEPc's shape has the other sign", k + 1);
     ck_assert_double_le(s->residual, GDR_MODAL_RESIDUAL_LIMIT);
     for (int d = 0; d < 3; d++) {
       /* effective masses: a share of the total, compared against it */

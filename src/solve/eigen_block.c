@@ -25,6 +25,7 @@
 
 #include "girder/error.h"
 #include "girder/memory.h"
+#include "girder/threads.h"
 #include "girder/timing.h"
 
 /* Default block size (vectors per solve) and basis size (vectors before a thick restart);
@@ -112,13 +113,35 @@ static int blk_op(blk_lanczos *L, const double *b, double *x, int nrhs)
 
 /* Y = M X for a block, column by column: as fast on box40 as one pass over M for the block
  * through row-major copies (1.7-2.3 against 1.9-2.2 ms for 8 columns), without the copies'
- * 2 n b doubles. */
+ * 2 n b doubles. The columns are shared among the workers (each column's product is the same
+ * whoever computes it): on input/viaduct3.inp the M products were half the Lanczos time
+ * outside the solves. */
+typedef struct mx_job {
+  const gdr_csc *M;
+  const double *X;
+  double *Y;
+  size_t n;
+  int c0, c1;
+} mx_job;
+
+static int mx_worker(void *arg)
+{
+  const mx_job *j = arg;
+  for (int c = j->c0; c < j->c1; c++) {
+    gdr_csc_symv(j->M, j->X + (size_t)c * j->n, j->Y + (size_t)c * j->n);
+  }
+  return 0;
+}
+
 static void blk_mx(blk_lanczos *L, const double *X, double *Y)
 {
-  const size_t nn = (size_t)L->n;
-  for (int c = 0; c < L->b; c++) {
-    gdr_csc_symv(L->Mz, X + (size_t)c * nn, Y + (size_t)c * nn);
+  int nt = L->nthreads < 1 ? 1 : L->nthreads > GDR_THREADS_MAX ? GDR_THREADS_MAX : L->nthreads;
+  nt = nt > L->b ? L->b : nt;
+  mx_job job[GDR_THREADS_MAX];
+  for (int k = 0; k < nt; k++) {
+    job[k] = (mx_job){L->Mz, X, Y, (size_t)L->n, L->b * k / nt, L->b * (k + 1) / nt};
   }
+  (void)gdr_threads_run(nt, mx_worker, job, sizeof job[0]); /* the workers cannot fail */
   *L->n_mx += L->b;
 }
 
@@ -154,18 +177,60 @@ static int chol_qr(blk_lanczos *L, double *Q, const double *norm0, double *U)
   return 0;
 }
 
+#define BLK_PARTS 2 /* row halves of a projection, whatever the thread count */
+typedef struct proj_job {
+  blk_lanczos *L;
+  int lo, m, first, stride, stage;
+  const double *A, *B;
+  double *Y;
+} proj_job;
+
+static int proj_worker(void *arg)
+{
+  const proj_job *j = arg;
+  const int n = j->L->n, b = j->L->b;
+  const size_t cb = (size_t)(j->L->pmax + b) * (size_t)b;
+  for (int p = j->first; p < BLK_PARTS; p += j->stride) {
+    const int r0 = (int)((long)n * p / BLK_PARTS), nr = (int)((long)n * (p + 1) / BLK_PARTS) - r0;
+    if (j->stage == 0) {
+      cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, j->m, b, nr, 1.0, j->A + r0, n,
+                  j->B + r0, n, 0.0, j->L->C2 + (size_t)p * cb, j->m);
+    } else {
+      const double *Vl = j->L->V + (size_t)j->lo * (size_t)n;
+      cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, nr, b, j->m, -1.0, Vl + r0, n,
+                  j->L->C2, j->m, 1.0, j->Y + r0, n);
+    }
+  }
+  return 0;
+}
+
 /* One classical Gram-Schmidt pass of Y (n x b) against basis columns [lo, pa): D = A' B,
  * Y -= V(:, lo:pa) D, and D added to rows lo.. of C (pa x b). The coefficients V' M Y come as
  * A = V(:, lo:pa), B = M Y, or, where the M products of those columns are kept, as
- * A = M V(:, lo:pa), B = Y (no product with M). */
+ * A = M V(:, lo:pa), B = Y (no product with M). Both products are split by rows into
+ * BLK_PARTS halves that the workers share (each product reads a tall basis once: bound by
+ * memory), D summed from the halves in their order, so the digits do not depend on the
+ * thread count. */
 static void project(blk_lanczos *L, int lo, int pa, const double *A, const double *B, double *Y,
                     double *C)
 {
-  const int n = L->n, b = L->b, m = pa - lo;
-  const double *Vl = L->V + (size_t)lo * (size_t)n;
-  cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, m, b, n, 1.0, A, n, B, n, 0.0, L->C2, m);
-  cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n, b, m, -1.0, Vl, n, L->C2, m, 1.0, Y,
-              n);
+  const int b = L->b, m = pa - lo;
+  int nt = L->nthreads < 1 ? 1 : L->nthreads > BLK_PARTS ? BLK_PARTS : L->nthreads;
+  proj_job job[BLK_PARTS];
+  for (int stage = 0; stage < 2; stage++) {
+    for (int k = 0; k < nt; k++) {
+      job[k] = (proj_job){L, lo, m, k, nt, stage, A, B, Y};
+    }
+    if (stage == 1) {
+      const size_t cb = (size_t)(L->pmax + b) * (size_t)b, mb = (size_t)m * (size_t)b;
+      for (int p = 1; p < BLK_PARTS; p++) {
+        for (size_t i = 0; i < mb; i++) {
+          L->C2[i] += L->C2[(size_t)p * cb + i];
+        }
+      }
+    }
+    (void)gdr_threads_run(nt, proj_worker, job, sizeof job[0]); /* the workers cannot fail */
+  }
   for (int c = 0; c < b; c++) {
     for (int r = 0; r < m; r++) {
       C[(size_t)c * (size_t)pa + (size_t)(lo + r)] += L->C2[(size_t)c * (size_t)m + (size_t)r];
@@ -301,7 +366,7 @@ static int blk_alloc(blk_lanczos *L)
   L->T = malloc(cap * cap * sizeof *L->T);
   L->theta = malloc(cap * sizeof *L->theta);
   L->C = malloc(cap * bb * sizeof *L->C);
-  L->C2 = malloc(cap * bb * sizeof *L->C2);
+  L->C2 = malloc(BLK_PARTS * cap * bb * sizeof *L->C2); /* a part's coefficients each */
   L->D = malloc(cap * bb * sizeof *L->D);
   L->E = malloc(cap * bb * sizeof *L->E);
   L->U = malloc(bb * bb * sizeof *L->U);

@@ -145,14 +145,72 @@ static void blk_mx(blk_lanczos *L, const double *X, double *Y)
   *L->n_mx += L->b;
 }
 
-/* One Cholesky-QR round: MQ = M Q, Q' M Q = U' U, Q <- Q U^-1, MQ <- MQ U^-1. norm0 (optional)
+#define BLK_PARTS 2 /* row halves of a projection, whatever the thread count */
+typedef struct proj_job {
+  blk_lanczos *L;
+  int lo, m, first, stride, stage;
+  const double *A, *B;
+  double *Y;
+} proj_job;
+
+static int proj_worker(void *arg)
+{
+  const proj_job *j = arg;
+  const int n = j->L->n, b = j->L->b;
+  const size_t cb = (size_t)(j->L->pmax + b) * (size_t)b;
+  for (int p = j->first; p < BLK_PARTS; p += j->stride) {
+    const int r0 = (int)((long)n * p / BLK_PARTS), nr = (int)((long)n * (p + 1) / BLK_PARTS) - r0;
+    if (j->stage == 0) { /* a half's A' B */
+      cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, j->m, b, nr, 1.0, j->A + r0, n,
+                  j->B + r0, n, 0.0, j->L->C2 + (size_t)p * cb, j->m);
+    } else if (j->stage == 1) { /* Y -= V(:, lo:lo+m) C2 on a half */
+      const double *Vl = j->L->V + (size_t)j->lo * (size_t)n;
+      cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, nr, b, j->m, -1.0, Vl + r0, n,
+                  j->L->C2, j->m, 1.0, j->Y + r0, n);
+    } else { /* Y <- Y U^-1 and MQ <- MQ U^-1 on a half (U in C2) */
+      cblas_dtrsm(CblasColMajor, CblasRight, CblasUpper, CblasNoTrans, CblasNonUnit, nr, b, 1.0,
+                  j->L->C2, b, j->Y + r0, n);
+      cblas_dtrsm(CblasColMajor, CblasRight, CblasUpper, CblasNoTrans, CblasNonUnit, nr, b, 1.0,
+                  j->L->C2, b, j->L->MQ + r0, n);
+    }
+  }
+  return 0;
+}
+
+/* a stage of proj_worker on the BLK_PARTS row halves, shared among the workers */
+static void rows_run(blk_lanczos *L, int stage, int lo, int m, const double *A, const double *B,
+                     double *Y)
+{
+  int nt = L->nthreads < 1 ? 1 : L->nthreads > BLK_PARTS ? BLK_PARTS : L->nthreads;
+  proj_job job[BLK_PARTS];
+  for (int k = 0; k < nt; k++) {
+    job[k] = (proj_job){L, lo, m, k, nt, stage, A, B, Y};
+  }
+  (void)gdr_threads_run(nt, proj_worker, job, sizeof job[0]); /* the workers cannot fail */
+}
+
+/* C2 (m x b) = the sum of the halves' products, in part order */
+static void sum_parts(blk_lanczos *L, int m)
+{
+  const size_t cb = (size_t)(L->pmax + L->b) * (size_t)L->b, mb = (size_t)m * (size_t)L->b;
+  for (int p = 1; p < BLK_PARTS; p++) {
+    for (size_t i = 0; i < mb; i++) {
+      L->C2[i] += L->C2[(size_t)p * cb + i];
+    }
+  }
+}
+
+/* One Cholesky-QR round: MQ = M Q, Q' M Q = U' U, Q <- Q U^-1, MQ <- MQ U^-1 (the products on
+ * the row halves, as a projection's). norm0 (optional)
  * holds the M-norms the columns had before projection; a column that kept less than
  * BLK_BREAKDOWN of it is numerically in the span of the basis: GDR_ERR_NOT_CONVERGED. */
 static int chol_qr(blk_lanczos *L, double *Q, const double *norm0, double *U)
 {
-  const int n = L->n, b = L->b;
+  const int b = L->b;
   blk_mx(L, Q, L->MQ);
-  cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, b, b, n, 1.0, Q, n, L->MQ, n, 0.0, U, b);
+  rows_run(L, 0, 0, b, Q, L->MQ, Q);
+  sum_parts(L, b);
+  memcpy(U, L->C2, (size_t)b * (size_t)b * sizeof *U);
   for (int c = 0; c < b; c++) {
     double gc = U[(size_t)c * (size_t)b + (size_t)c];
     double ref = norm0 ? norm0[c] * norm0[c] + gc : gc;
@@ -170,37 +228,8 @@ static int chol_qr(blk_lanczos *L, double *Q, const double *norm0, double *U)
       U[(size_t)c * (size_t)b + (size_t)r] = 0.0;
     }
   }
-  cblas_dtrsm(CblasColMajor, CblasRight, CblasUpper, CblasNoTrans, CblasNonUnit, n, b, 1.0, U, b,
-              Q, n);
-  cblas_dtrsm(CblasColMajor, CblasRight, CblasUpper, CblasNoTrans, CblasNonUnit, n, b, 1.0, U, b,
-              L->MQ, n);
-  return 0;
-}
-
-#define BLK_PARTS 2 /* row halves of a projection, whatever the thread count */
-typedef struct proj_job {
-  blk_lanczos *L;
-  int lo, m, first, stride, stage;
-  const double *A, *B;
-  double *Y;
-} proj_job;
-
-static int proj_worker(void *arg)
-{
-  const proj_job *j = arg;
-  const int n = j->L->n, b = j->L->b;
-  const size_t cb = (size_t)(j->L->pmax + b) * (size_t)b;
-  for (int p = j->first; p < BLK_PARTS; p += j->stride) {
-    const int r0 = (int)((long)n * p / BLK_PARTS), nr = (int)((long)n * (p + 1) / BLK_PARTS) - r0;
-    if (j->stage == 0) {
-      cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, j->m, b, nr, 1.0, j->A + r0, n,
-                  j->B + r0, n, 0.0, j->L->C2 + (size_t)p * cb, j->m);
-    } else {
-      const double *Vl = j->L->V + (size_t)j->lo * (size_t)n;
-      cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, nr, b, j->m, -1.0, Vl + r0, n,
-                  j->L->C2, j->m, 1.0, j->Y + r0, n);
-    }
-  }
+  memcpy(L->C2, U, (size_t)b * (size_t)b * sizeof *U);
+  rows_run(L, 2, 0, b, NULL, NULL, Q);
   return 0;
 }
 
@@ -215,22 +244,9 @@ static void project(blk_lanczos *L, int lo, int pa, const double *A, const doubl
                     double *C)
 {
   const int b = L->b, m = pa - lo;
-  int nt = L->nthreads < 1 ? 1 : L->nthreads > BLK_PARTS ? BLK_PARTS : L->nthreads;
-  proj_job job[BLK_PARTS];
-  for (int stage = 0; stage < 2; stage++) {
-    for (int k = 0; k < nt; k++) {
-      job[k] = (proj_job){L, lo, m, k, nt, stage, A, B, Y};
-    }
-    if (stage == 1) {
-      const size_t cb = (size_t)(L->pmax + b) * (size_t)b, mb = (size_t)m * (size_t)b;
-      for (int p = 1; p < BLK_PARTS; p++) {
-        for (size_t i = 0; i < mb; i++) {
-          L->C2[i] += L->C2[(size_t)p * cb + i];
-        }
-      }
-    }
-    (void)gdr_threads_run(nt, proj_worker, job, sizeof job[0]); /* the workers cannot fail */
-  }
+  rows_run(L, 0, lo, m, A, B, Y);
+  sum_parts(L, m);
+  rows_run(L, 1, lo, m, A, B, Y);
   for (int c = 0; c < b; c++) {
     for (int r = 0; r < m; r++) {
       C[(size_t)c * (size_t)pa + (size_t)(lo + r)] += L->C2[(size_t)c * (size_t)m + (size_t)r];

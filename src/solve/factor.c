@@ -71,7 +71,7 @@ typedef struct solve_slot {
   int started;
   cholmod_common c;
   cholmod_dense *y, *e;
-  double *p, *w; /* the sparse right-hand sides' solve: P b (n x chunk), L21 X1 (maxesize x chunk) */
+  double *p, *w; /* sparse right-hand sides: P b (n x chunk), L21 X1 (maxesize x chunk) */
   size_t np, nw;
 } solve_slot;
 
@@ -697,6 +697,29 @@ static void ss_view(const cholmod_factor *L, gdr_ss_factor *v)
                        L->s,           L->x};
 }
 
+/* p = P b (column c of p, row k: b's row perm[k]) and x = P' p, for nc columns of n rows */
+static void permute_in(const SuiteSparse_long *perm, size_t n, int nc, const double *b, double *p)
+{
+  for (int c = 0; c < nc; c++) {
+    const double *bc = b + (size_t)c * n;
+    double *pc = p + (size_t)c * n;
+    for (size_t k = 0; k < n; k++) {
+      pc[k] = bc[perm ? (size_t)perm[k] : k];
+    }
+  }
+}
+
+static void permute_out(const SuiteSparse_long *perm, size_t n, int nc, const double *p, double *x)
+{
+  for (int c = 0; c < nc; c++) {
+    const double *pc = p + (size_t)c * n;
+    double *xc = x + (size_t)c * n;
+    for (size_t k = 0; k < n; k++) {
+      xc[perm ? (size_t)perm[k] : k] = pc[k];
+    }
+  }
+}
+
 /* The split plan and the permuted block of gdr_factor_solve_split for nrhs columns */
 static int ensure_split_work(const gdr_factor *f, const gdr_ss_factor *v, int nrhs)
 {
@@ -732,21 +755,9 @@ int gdr_factor_solve_split(const gdr_factor *f, const double *b, double *x, int 
   const size_t n = v.n;
   const SuiteSparse_long *perm = L->Perm;
   double t0 = gdr_timing_now();
-  for (int c = 0; c < nrhs; c++) {
-    const double *bc = b + (size_t)c * n;
-    double *p = w->pb + (size_t)c * n;
-    for (size_t k = 0; k < n; k++) {
-      p[k] = bc[perm ? (size_t)perm[k] : k];
-    }
-  }
+  permute_in(perm, n, nrhs, b, w->pb);
   GDR_CALL(gdr_ss_solve(&v, w->plan, w->pb, nrhs, nthreads));
-  for (int c = 0; c < nrhs; c++) {
-    double *xc = x + (size_t)c * n;
-    const double *p = w->pb + (size_t)c * n;
-    for (size_t k = 0; k < n; k++) {
-      xc[perm ? (size_t)perm[k] : k] = p[k];
-    }
-  }
+  permute_out(perm, n, nrhs, w->pb, x);
   w->t_solve += gdr_timing_now() - t0;
   w->n_solve_rhs += nrhs;
   return 0;
@@ -801,13 +812,7 @@ static int sparse_chunk(const solve_job *j, solve_slot *s, int c0, int nc)
     return CHOLMOD_OUT_OF_MEMORY;
   }
   const SuiteSparse_long *perm = L->Perm;
-  for (int c = 0; c < nc; c++) {
-    const double *b = j->b + (size_t)(c0 + c) * n;
-    double *p = s->p + (size_t)c * n;
-    for (size_t k = 0; k < n; k++) {
-      p[k] = b[perm ? (size_t)perm[k] : k];
-    }
-  }
+  permute_in(perm, n, nc, j->b + (size_t)c0 * n, s->p);
   gdr_ss_factor v;
   ss_view(L, &v);
   gdr_ss_lsolve_sparse(&v, s->p, nc, s->w);
@@ -818,13 +823,7 @@ static int sparse_chunk(const solve_job *j, solve_slot *s, int c0, int nc)
       s->c.status < 0) {
     return s->c.status < 0 ? s->c.status : CHOLMOD_INVALID;
   }
-  for (int c = 0; c < nc; c++) {
-    double *x = j->x + (size_t)(c0 + c) * n;
-    const double *p = s->p + (size_t)c * n;
-    for (size_t k = 0; k < n; k++) {
-      x[perm ? (size_t)perm[k] : k] = p[k];
-    }
-  }
+  permute_out(perm, n, nc, s->p, j->x + (size_t)c0 * n);
   return CHOLMOD_OK;
 }
 

@@ -35,7 +35,6 @@ struct gdr_ss_plan {
   long *tidx;   /* each row's place among the top's columns, or -1 */
   long *tcol;   /* the top's columns */
   size_t ntop;  /* columns in the top */
-  double share; /* share of L's entries in the top */
   int ncap;     /* columns the workspaces hold */
   double *acc[GDR_SS_PARTS]; /* ntop x ncap: a part's updates of the top's rows */
   double *w[GDR_SS_PARTS];   /* maxesize x ncap: a part's L21 y1 or gathered x2 */
@@ -198,16 +197,12 @@ static int plan_tables(const gdr_ss_factor *L, gdr_ss_plan *p)
   GDR_CALL_GOTO(rc, done, tree(L, parent, work));
   children(ns, parent, work, cptr, child, sw);
   split(ns, parent, work, sw, cptr, child, front, bin, p->part, top);
-  double all = 0.0, itop = 0.0;
   for (size_t s = 0; s < ns; s++) {
-    all += work[s];
-    itop += top[s] ? work[s] : 0.0;
     for (long k = L->super[s]; k < L->super[s + 1] && top[s]; k++) {
       p->tidx[k] = (long)p->ntop;
       p->tcol[p->ntop++] = k;
     }
   }
-  p->share = all > 0.0 ? itop / all : 0.0;
 done:
   free(parent);
   free(cptr);
@@ -259,11 +254,6 @@ void gdr_ss_plan_destroy(gdr_ss_plan **pp)
   free(p->tcol);
   free(p);
   *pp = NULL;
-}
-
-double gdr_ss_plan_top_share(const gdr_ss_plan *p)
-{
-  return p ? p->share : 0.0;
 }
 
 int gdr_ss_plan_reserve(gdr_ss_plan *p, int nc, size_t maxesize)

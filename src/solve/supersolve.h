@@ -25,8 +25,6 @@ typedef struct gdr_ss_plan gdr_ss_plan;
 
 int gdr_ss_plan_create(const gdr_ss_factor *L, gdr_ss_plan **out);
 void gdr_ss_plan_destroy(gdr_ss_plan **p);
-/* Share of L's entries in the top (0..1), for reports and tests. */
-double gdr_ss_plan_top_share(const gdr_ss_plan *p);
 
 /* Make room in the plan's workspaces for solves of up to nc columns (not thread-safe). */
 int gdr_ss_plan_reserve(gdr_ss_plan *p, int nc, size_t maxesize);

@@ -507,6 +507,19 @@ static double max_diff(const double *x1, const double *x2, size_t sz, double *m)
   return d;
 }
 
+typedef int (*solve_fn)(const gdr_factor *, const double *, double *, int, int);
+
+/* fn in place on two threads solves A x = b (nrhs columns), and refuses nrhs = 0 */
+static void check_in_place(const gdr_csc *a, const gdr_factor *f, solve_fn fn, const double *b,
+                           double *x, int nrhs)
+{
+  memcpy(x, b, (size_t)a->n * (size_t)nrhs * sizeof *x);
+  ck_assert_int_eq(fn(f, x, x, nrhs, 2), 0);
+  ck_assert_double_lt(residual(a, x, b, nrhs), 1e-14);
+  ck_assert_int_eq(fn(f, b, x, 0, 2), GDR_ERR_ARG);
+  gdr_error_clear();
+}
+
 /* The solve with the elimination tree split in two parts: the solutions of CHOLMOD's solve on
  * 1 to 3 threads, the same digits on any number of them, in place, on a 2-D grid (nested
  * dissection's halves) and on a long strip (the shape of a bridge) */
@@ -537,11 +550,7 @@ START_TEST(test_solve_split)
     ck_assert_int_eq(gdr_factor_solve_split(f, b, x2, 3, 2), 0); /* fewer columns */
     double m3, d3 = max_diff(x1, x2, (size_t)n * 3, &m3);
     ck_assert_double_le(d3, 1e-13 * m3);
-    memcpy(x2, b, sz * sizeof *x2);
-    ck_assert_int_eq(gdr_factor_solve_split(f, x2, x2, nrhs, 2), 0);
-    ck_assert_double_lt(residual(a, x2, b, nrhs), 1e-14);
-    ck_assert_int_eq(gdr_factor_solve_split(f, b, x2, 0, 2), GDR_ERR_ARG);
-    gdr_error_clear();
+    check_in_place(a, f, gdr_factor_solve_split, b, x2, nrhs);
     free(b);
     free(x1);
     free(x2);
@@ -589,11 +598,7 @@ START_TEST(test_solve_sparse_rhs)
       ck_assert(x2[(size_t)3 * (size_t)n + (size_t)i] == 0.0);
     }
   }
-  memcpy(x2, b, sz * sizeof *x2);
-  ck_assert_int_eq(gdr_factor_solve_sparse_threads(f, x2, x2, nrhs, 2), 0);
-  ck_assert_double_lt(residual(a, x2, b, nrhs), 1e-14);
-  ck_assert_int_eq(gdr_factor_solve_sparse_threads(f, b, x2, 0, 2), GDR_ERR_ARG);
-  gdr_error_clear();
+  check_in_place(a, f, gdr_factor_solve_sparse_threads, b, x2, nrhs);
   free(b);
   free(x1);
   free(x2);
@@ -621,14 +626,10 @@ START_TEST(test_solve_threads)
     double m, d = max_diff(x1, x2, sz, &m);
     ck_assert_double_le(d, 1e-13 * m);
   }
-  memcpy(x2, b, sz * sizeof *x2);
-  ck_assert_int_eq(gdr_factor_solve_threads(f, x2, x2, nrhs, 2), 0);
-  ck_assert_double_lt(residual(a, x2, b, nrhs), 1e-14);
+  check_in_place(a, f, gdr_factor_solve_threads, b, x2, nrhs);
   gdr_factor_stats st;
   gdr_factor_get_stats(f, &st);
   ck_assert_int_eq(st.n_solve_rhs, 5 * (long)nrhs);
-  ck_assert_int_eq(gdr_factor_solve_threads(f, b, x2, 0, 2), GDR_ERR_ARG);
-  gdr_error_clear();
   free(b);
   free(x1);
   free(x2);
